@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(goldbridge VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(GOLDBRIDGE_WERROR "Treat warnings as errors" OFF)
+option(GOLDBRIDGE_TESTS "Build the GoogleTest suite" ON)
+option(GOLDBRIDGE_BENCH "Build the benchmarks in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GOLDBRIDGE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(glm REQUIRED)
+
+# Every library sees the project root, so includes read "core/scene.h", "importers/smd/...".
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(formats)
+add_subdirectory(importers)
+add_subdirectory(exporters)
+
+# Everything the command line and the benchmarks link.
+add_library(goldbridge_all INTERFACE)
+foreach(lib IN ITEMS goldbridge_core goldbridge_mdl_layout
+    goldbridge_import_bmp goldbridge_import_smd goldbridge_import_qc goldbridge_import_mdl
+    goldbridge_export_bmp goldbridge_export_smd goldbridge_export_qc goldbridge_export_mdl)
+  if(TARGET ${lib})
+    target_link_libraries(goldbridge_all INTERFACE ${lib})
+  endif()
+endforeach()
+
+add_subdirectory(cli)
+
+if(GOLDBRIDGE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GOLDBRIDGE_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+add_library(goldbridge_core STATIC
+  error.cpp
+  file_source.cpp
+  files.cpp
+  math.cpp
+  scene.cpp
+  strings.cpp
+)
+target_link_libraries(goldbridge_core PUBLIC glm::glm)

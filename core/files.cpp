@@ -1,0 +1,96 @@
+#include "core/files.h"
+
+#include "core/error.h"
+#include "core/strings.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+#include <unistd.h>
+#include <vector>
+
+namespace gb {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_in_file(path.string(), "cannot open file for reading");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) fail_in_file(path.string(), "read error");
+  return bytes;
+}
+
+void write_file_atomic(const fs::path& path, std::string_view bytes) {
+  fs::path temp = path;
+  temp += ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) fail_in_file(path.string(), "cannot open file for writing");
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+      fail_in_file(path.string(), "write error");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    fail_in_file(path.string(), "cannot rename temporary file: " + ec.message());
+  }
+}
+
+std::string normalize_separators(std::string_view path) {
+  std::string out(path);
+  std::replace(out.begin(), out.end(), '\\', '/');
+  return out;
+}
+
+// One path component below `dir`: the exact name if it exists, else the lexicographically
+// first entry equal to it ignoring case.
+static std::optional<fs::path> match_component(const fs::path& dir, const std::string& name) {
+  std::error_code ec;
+  if (name == "." || name == "..") return dir / name;
+  fs::path exact = dir / name;
+  if (fs::exists(exact, ec)) return exact;
+  std::vector<std::string> matches;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::string entry = it->path().filename().string();
+    if (equals_ignore_case(entry, name)) matches.push_back(entry);
+  }
+  if (matches.empty()) return std::nullopt;
+  std::sort(matches.begin(), matches.end());
+  return dir / matches.front();
+}
+
+std::optional<fs::path> find_file_ignore_case(const fs::path& base, std::string_view relative) {
+  std::string text = normalize_separators(relative);
+  fs::path current = base;
+  if (!text.empty() && text.front() == '/') current = "/";
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t slash = text.find('/', start);
+    if (slash == std::string::npos) slash = text.size();
+    std::string part = text.substr(start, slash - start);
+    start = slash + 1;
+    if (part.empty()) {
+      if (slash == text.size()) break;
+      continue;
+    }
+    auto next = match_component(current, part);
+    if (!next) return std::nullopt;
+    current = *next;
+    if (slash == text.size()) break;
+  }
+  std::error_code ec;
+  if (!fs::exists(current, ec)) return std::nullopt;
+  return current.lexically_normal();
+}
+
+} // namespace gb

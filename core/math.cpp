@@ -1,0 +1,87 @@
+#include "core/math.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gb {
+
+glm::mat3 euler_to_matrix(const glm::vec3& e) {
+  const float sa = std::sin(e.x), ca = std::cos(e.x);
+  const float sb = std::sin(e.y), cb = std::cos(e.y);
+  const float sc = std::sin(e.z), cc = std::cos(e.z);
+  glm::mat3 m; // glm is column-major: m[col][row]
+  m[0][0] = cb * cc;
+  m[0][1] = cb * sc;
+  m[0][2] = -sb;
+  m[1][0] = sa * sb * cc - ca * sc;
+  m[1][1] = sa * sb * sc + ca * cc;
+  m[1][2] = sa * cb;
+  m[2][0] = ca * sb * cc + sa * sc;
+  m[2][1] = ca * sb * sc - sa * cc;
+  m[2][2] = ca * cb;
+  return m;
+}
+
+glm::quat euler_to_quat(const glm::vec3& e) {
+  const float sa = std::sin(e.x * 0.5f), ca = std::cos(e.x * 0.5f);
+  const float sb = std::sin(e.y * 0.5f), cb = std::cos(e.y * 0.5f);
+  const float sc = std::sin(e.z * 0.5f), cc = std::cos(e.z * 0.5f);
+  glm::quat q;
+  q.w = ca * cb * cc + sa * sb * sc;
+  q.x = sa * cb * cc - ca * sb * sc;
+  q.y = ca * sb * cc + sa * cb * sc;
+  q.z = ca * cb * sc - sa * sb * cc;
+  return q;
+}
+
+glm::vec3 matrix_to_euler(const glm::mat3& m) {
+  const double m20 = m[0][2], m21 = m[1][2], m22 = m[2][2];
+  const double m10 = m[0][1], m00 = m[0][0], m01 = m[1][0], m11 = m[1][1];
+  const double sb = std::clamp(-m20, -1.0, 1.0);
+  double a, b, c;
+  b = std::asin(sb);
+  if (std::abs(m20) < 0.999999) {
+    a = std::atan2(m21, m22);
+    c = std::atan2(m10, m00);
+  } else {
+    c = 0.0;
+    a = std::atan2(-m20 * m01, m11);
+  }
+  return glm::vec3(float(a), float(b), float(c));
+}
+
+glm::vec3 quat_to_euler(const glm::quat& q) { return matrix_to_euler(glm::mat3_cast(q)); }
+
+glm::mat4 pose_matrix(const BonePose& pose) {
+  glm::mat4 m(euler_to_matrix(pose.rotation));
+  m[3] = glm::vec4(pose.position, 1.0f);
+  return m;
+}
+
+std::vector<glm::mat4> world_matrices(const std::vector<Bone>& bones,
+                                      const std::vector<BonePose>& local_poses) {
+  std::vector<glm::mat4> world(bones.size());
+  for (size_t i = 0; i < bones.size(); ++i) {
+    glm::mat4 local = pose_matrix(local_poses[i]);
+    int parent = bones[i].parent;
+    world[i] = (parent >= 0 && size_t(parent) < i) ? world[size_t(parent)] * local : local;
+  }
+  return world;
+}
+
+std::vector<glm::mat4> rest_world_matrices(const std::vector<Bone>& bones) {
+  std::vector<BonePose> poses;
+  poses.reserve(bones.size());
+  for (const Bone& bone : bones) poses.push_back(bone.rest);
+  return world_matrices(bones, poses);
+}
+
+float wrap_angle(float radians) {
+  const double pi = 3.14159265358979323846;
+  double a = radians;
+  while (a >= pi) a -= 2 * pi;
+  while (a < -pi) a += 2 * pi;
+  return float(a);
+}
+
+} // namespace gb

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package goldbridge needs to build and test. Idempotent: apt-get skips
+# what is already installed, and the package lists are refreshed only when they are missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang clang-format
+  libtinygltf-dev libglm-dev libopenimageio-dev openimageio-tools libassimp-dev assimp-utils
+  libmeshoptimizer-dev libgtest-dev libgmock-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libpng-dev libimagequant-dev libtbb-dev libstb-dev
+)
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if [ "${#missing[@]}" -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  if [ -z "$(ls -A /var/lib/apt/lists 2>/dev/null | grep -v lock)" ] || [ "${GOLDBRIDGE_APT_UPDATE:-1}" = 1 ]; then
+    "${sudo_cmd[@]}" apt-get update -qq
+  fi
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared helpers for tests: corpus location, temporary folders.
+add_library(goldbridge_test_support STATIC support/test_support.cpp)
+target_link_libraries(goldbridge_test_support PUBLIC goldbridge_core GTest::gtest)
+target_compile_definitions(goldbridge_test_support PUBLIC
+  GOLDBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GOLDBRIDGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# gb_add_test(NAME name SOURCES ... LIBS ...): one GoogleTest executable registered with CTest.
+function(gb_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE goldbridge_test_support ${T_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GOLDBRIDGE_CLI=$<TARGET_FILE:goldbridge>")
+endfunction()
+
+# One folder per area, each with its own CMakeLists.txt calling gb_add_test.
+file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT test_dirs)
+foreach(dir IN LISTS test_dirs)
+  if(NOT dir STREQUAL "support" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
