@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/scene.h"
-#include "exporters/mdl/compiled_model.h"
+#include "formats/mdl/compiled_model.h"
 
 #include <filesystem>
 #include <string>
