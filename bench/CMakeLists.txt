@@ -1,8 +1,9 @@
-# Benchmarks: plain executables that print figures; never run by CTest.
-file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(SORT bench_sources)
-foreach(src IN LISTS bench_sources)
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE goldbridge_all)
+# Benchmarks: executables that print figures; never run by CTest. One folder per area, each
+# with its own CMakeLists.txt (add_executable + the libraries it needs).
+file(GLOB bench_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT bench_dirs)
+foreach(dir IN LISTS bench_dirs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
 endforeach()
