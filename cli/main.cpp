@@ -1,1 +1,84 @@
-int main() { return 0; }
+// The goldbridge command: convert between glTF/OBJ/FBX and the Half-Life model pipeline.
+// Exit status: 0 success, 1 failure (bad input, failed conversion), 2 bad usage.
+
+#include "cli/compile_command.h"
+#include "cli/info.h"
+#include "cli/load_scene.h"
+#include "core/error.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+int run_info(const std::string& input, bool json) {
+  gb::Scene scene = gb::cli::load_scene(input);
+  auto description = gb::cli::describe_scene(scene, input);
+  if (json)
+    std::printf("%s\n", description.dump(2).c_str());
+  else
+    std::fputs(gb::cli::format_description(description).c_str(), stdout);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"goldbridge: bridge glTF/OBJ/FBX and the Half-Life (GoldSrc) model pipeline"};
+  app.require_subcommand(1);
+
+  std::string info_input;
+  bool info_json = false;
+  CLI::App* info = app.add_subcommand("info", "Show what a model, SMD, QC or texture holds");
+  info->add_option("file", info_input, "Input file (.qc .smd .bmp)")->required();
+  info->add_flag("--json", info_json, "Print JSON instead of text");
+
+  gb::cli::CompileRequest compile_request;
+  std::string compile_output;
+  std::vector<std::string> replacements;
+  CLI::App* compile = app.add_subcommand("compile", "Compile a QC into a GoldSrc .mdl (studiomdl)");
+  compile->add_option("qc", compile_request.qc, "QC script")->required();
+  compile->add_option("-o,--output", compile_output,
+                      "Output .mdl (default: the file name of $modelname, in the current folder)");
+  compile->add_option("-a,--normal-angle", compile_request.options.normal_merge_degrees,
+                      "Normal merge angle in degrees (studiomdl -a)")
+      ->check(CLI::Range(0.0f, 180.0f));
+  compile->add_flag("--print-hitboxes", compile_request.options.print_hitboxes,
+                    "Print the generated hitboxes as $hbox lines (studiomdl -h)");
+  compile->add_flag("-i,--ignore-parent-errors", compile_request.options.ignore_parent_errors,
+                    "Go on after 'illegal parent bone replacement' (studiomdl -i)");
+  compile->add_option("-t,--texture", replacements,
+                      "Replace textures: NEW (all) or NEW=OLD (studiomdl -t)");
+  compile->add_flag("-q,--quiet", compile_request.quiet, "Print nothing but errors");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*info) return run_info(info_input, info_json);
+    if (*compile) {
+      if (!compile_output.empty()) compile_request.output = compile_output;
+      for (const std::string& r : replacements) {
+        size_t eq = r.find('=');
+        if (eq == std::string::npos)
+          compile_request.options.texture_replacements.emplace_back(r, "");
+        else
+          compile_request.options.texture_replacements.emplace_back(r.substr(0, eq), r.substr(eq + 1));
+      }
+      gb::cli::run_compile(compile_request);
+      return 0;
+    }
+  } catch (const gb::Error& e) {
+    std::fprintf(stderr, "goldbridge: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "goldbridge: error: %s\n", e.what());
+    return 1;
+  }
+  return 2;
+}

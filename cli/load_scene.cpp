@@ -1,0 +1,34 @@
+#include "cli/load_scene.h"
+
+#include "core/error.h"
+#include "core/strings.h"
+#include "importers/bmp/bmp_reader.h"
+#include "importers/qc/qc_reader.h"
+#include "importers/smd/smd_reader.h"
+
+namespace gb::cli {
+
+std::string extension_of(const std::filesystem::path& path) {
+  return to_lower_ascii(path.extension().string());
+}
+
+static Scene scene_of_image(const std::filesystem::path& path) {
+  Scene scene;
+  scene.images.push_back(read_bmp(path));
+  Material material;
+  material.name = path.filename().string();
+  material.image = 0;
+  scene.materials.push_back(material);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  const std::string ext = extension_of(path);
+  if (ext == ".smd") return read_smd(path);
+  if (ext == ".qc") return read_qc(path);
+  if (ext == ".bmp") return scene_of_image(path);
+  fail_in_file(path.string(), "unsupported input type '" + ext +
+                                  "' (goldbridge reads .qc, .smd and .bmp here)");
+}
+
+} // namespace gb::cli

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs the Debian packages, builds everything with warnings as errors, and runs the whole
+# test suite (CTest). Usage: bash scripts/test.sh   (from anywhere in the clone)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash scripts/install-deps.sh
+build="${GOLDBRIDGE_BUILD_DIR:-build}"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGOLDBRIDGE_WERROR=ON
+cmake --build "$build" -j "$(nproc)"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
