@@ -1,0 +1,2 @@
+add_library(goldbridge_export_bmp STATIC bmp_writer.cpp)
+target_link_libraries(goldbridge_export_bmp PUBLIC goldbridge_core)

@@ -1,0 +1,2 @@
+add_library(goldbridge_import_bmp STATIC bmp_reader.cpp)
+target_link_libraries(goldbridge_import_bmp PUBLIC goldbridge_core)
