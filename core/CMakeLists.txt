@@ -1,4 +1,5 @@
 add_library(goldbridge_core STATIC
+  coordinates.cpp
   error.cpp
   file_source.cpp
   files.cpp
