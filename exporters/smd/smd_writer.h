@@ -8,7 +8,8 @@
 namespace gb {
 
 struct SmdWriteOptions {
-  // Floats printed with enough digits (%.9g) that they read back bit-exact.
+  // Floats printed with enough digits that they read back bit-exact (shortest round-trip form
+  // of std::to_chars); otherwise 6 decimals.
   bool lossless = false;
   // Source-style vertex lines with every weight (`... <n> <bone> <weight> ...`).
   bool weight_links = false;
@@ -17,8 +18,11 @@ struct SmdWriteOptions {
 // A reference SMD: nodes (every scene bone), skeleton (time 0 = the mesh's bind pose),
 // triangles of scene.meshes[mesh].
 std::string write_smd_reference(const Scene& scene, int mesh, const SmdWriteOptions& options = {});
-// An animation SMD: nodes (every scene bone), one time block per frame with the bones that
-// scene.animations[animation] animates.
+// An animation SMD: nodes (every scene bone), one time block per frame (times first_frame..)
+// listing every bone: the bones scene.animations[animation] animates with their poses, the
+// others with their rest pose (studiomdl would zero a bone missing from a time block).
+// Both throw gb::Error when the scene cannot be written as an SMD (bone names with quotes or
+// line breaks, parents after children, indices out of range, empty or "end" texture names).
 std::string write_smd_animation(const Scene& scene, int animation,
                                 const SmdWriteOptions& options = {});
 
