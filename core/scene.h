@@ -177,6 +177,9 @@ struct Sequence {
   float fps = 30.0f;
   bool loop = false;
   uint32_t motion = 0; // MotionFlags
+  // Travel the LX/LY/LZ extraction removed over the whole sequence (mstudioseqdesc_t
+  // linearmovement), engine axes (X forward = SMD -Y, Y left = SMD +X, Z up), model units.
+  glm::vec3 linear_movement{0.0f};
   std::string activity_name; // e.g. "ACT_IDLE"; empty = none
   int activity = 0;          // ACT_ number (0 = none)
   int activity_weight = 0;
