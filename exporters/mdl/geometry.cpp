@@ -1,0 +1,294 @@
+// Reference mesh processing (studiomdl-behaviour.md §7): bone-local vertices and normals,
+// flipped winding, normal and vertex merging, one mesh per texture, strips per mesh.
+//
+// Vertex merge decision: Valve truncates bone-local positions to 0.01 and merges within 0.001,
+// which moves every vertex by up to 0.01 units. We keep full float precision and merge a vertex
+// into the first earlier one with the same bone and every coordinate within
+// kVertexMergeDistance (0.001), so a stored vertex is at most 0.001 units from any source
+// corner it stands for - far inside the 0.05 pose tolerance - and identical source corners
+// always merge. A spatial hash keeps this linear in the corner count.
+#include "core/error.h"
+#include "core/math.h"
+#include "exporters/mdl/geometry_steps.h"
+#include "formats/mdl/mdl_layout.h"
+
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace gb::compile {
+namespace {
+
+struct Cell {
+  int bone;
+  int64_t x, y, z;
+  bool operator==(const Cell&) const = default;
+};
+
+struct CellHash {
+  size_t operator()(const Cell& c) const {
+    uint64_t h = uint64_t(c.bone) * 0x9E3779B97F4A7C15ull;
+    for (int64_t v : {c.x, c.y, c.z}) h = (h ^ uint64_t(v)) * 0x100000001B3ull;
+    return size_t(h ^ (h >> 29));
+  }
+};
+
+class VertexPool {
+public:
+  explicit VertexPool(compiled::SubModel& out) : out_(out) {}
+
+  int add(uint8_t bone, const glm::vec3& p) {
+    const Cell home = cell(bone, p);
+    int found = -1;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find({bone, home.x + dx, home.y + dy, home.z + dz});
+          if (it == cells_.end()) continue;
+          for (int i : it->second)
+            if ((found < 0 || i < found) && close(out_.vertices[size_t(i)], p)) found = i;
+        }
+    if (found >= 0) return found;
+    out_.vertices.push_back(p);
+    out_.vertex_bones.push_back(bone);
+    cells_[home].push_back(int(out_.vertices.size()) - 1);
+    return int(out_.vertices.size()) - 1;
+  }
+
+private:
+  static Cell cell(int bone, const glm::vec3& p) {
+    auto q = [](float v) { return int64_t(std::floor(double(v) / kVertexMergeDistance)); };
+    return {bone, q(p.x), q(p.y), q(p.z)};
+  }
+  static bool close(const glm::vec3& a, const glm::vec3& b) {
+    return std::fabs(a.x - b.x) <= kVertexMergeDistance &&
+           std::fabs(a.y - b.y) <= kVertexMergeDistance &&
+           std::fabs(a.z - b.z) <= kVertexMergeDistance;
+  }
+
+  compiled::SubModel& out_;
+  std::unordered_map<Cell, std::vector<int>, CellHash> cells_;
+};
+
+// Normals of one mesh (same texture); merged per bone when the angle is below the threshold.
+struct MeshNormals {
+  std::vector<glm::vec3> normals;
+  std::vector<uint8_t> bones;
+  std::map<int, std::vector<int>> by_bone;
+
+  int add(uint8_t bone, const glm::vec3& n, float min_dot) {
+    std::vector<int>& list = by_bone[bone];
+    for (int i : list)
+      if (glm::dot(normals[size_t(i)], n) > min_dot) return i; // first kept unchanged
+    normals.push_back(n);
+    bones.push_back(bone);
+    list.push_back(int(normals.size()) - 1);
+    return int(normals.size()) - 1;
+  }
+};
+
+struct MeshBuild {
+  int texture = 0;
+  MeshNormals normals;
+  std::vector<StoredTriangle> triangles;
+};
+
+// Bone frames of the pose the mesh was authored in (its own SMD skeleton).
+struct BindFrames {
+  std::vector<glm::mat3> inverse_rotation;
+  std::vector<glm::vec3> origin;
+};
+
+BindFrames bind_frames(const Scene& scene, const Mesh& mesh, const std::string& where) {
+  std::vector<glm::mat4> world;
+  if (mesh.bind_pose.size() == scene.bones.size())
+    world = world_matrices(scene.bones, mesh.bind_pose);
+  else if (mesh.bind_pose.empty())
+    world = rest_world_matrices(scene.bones);
+  else
+    fail_in_file(where, "mesh '" + mesh.name + "' has a bind pose of " +
+                            std::to_string(mesh.bind_pose.size()) + " bones but the scene has " +
+                            std::to_string(scene.bones.size()));
+  BindFrames frames;
+  for (const glm::mat4& m : world) {
+    frames.inverse_rotation.push_back(glm::transpose(glm::mat3(m)));
+    frames.origin.push_back(glm::vec3(m[3]));
+  }
+  return frames;
+}
+
+void fail_limit(const std::string& where, const std::string& smd, const std::string& what,
+                size_t count, int limit, const std::string& advice) {
+  fail_in_file(where, "model '" + smd + "' has " + std::to_string(count) + " " + what +
+                          ", the engine limit is " + std::to_string(limit) + "; " + advice);
+}
+
+class SubModelBuilder {
+public:
+  SubModelBuilder(const Scene& scene, const BodyModel& bm, const BoneTable& bones,
+                  const TextureTable& textures, const compiled::Model& model,
+                  const CompileOptions& options)
+      : scene_(scene), bm_(bm), bones_(bones), textures_(textures), model_(model),
+        where_(options.source_name), vertices_(out_),
+        min_dot_(float(
+            std::cos(double(options.normal_merge_degrees) * 3.14159265358979323846 / 180.0))) {}
+
+  compiled::SubModel build() {
+    out_.name = bm_.name;
+    const Mesh& mesh = scene_.meshes[size_t(bm_.mesh)];
+    if (mesh.triangles.size() > size_t(mdl::kMaxTriangles))
+      fail_limit(where_, bm_.name, "triangles", mesh.triangles.size(), mdl::kMaxTriangles,
+                 "split it into several $body parts");
+    frames_ = bind_frames(scene_, mesh, where_);
+    for (const Triangle& tri : mesh.triangles) add_triangle(tri);
+    check_counts();
+    finish_meshes();
+    return std::move(out_);
+  }
+
+private:
+  MeshBuild& mesh_for(int material) {
+    const int tex = (material >= 0 && size_t(material) < textures_.material_to_texture.size())
+                        ? textures_.material_to_texture[size_t(material)]
+                        : -1;
+    if (tex < 0)
+      fail_in_file(where_, "model '" + bm_.name + "' uses material " + std::to_string(material) +
+                               " that has no texture");
+    for (MeshBuild& m : meshes_)
+      if (m.texture == tex) return m;
+    meshes_.push_back({});
+    meshes_.back().texture = tex;
+    return meshes_.back();
+  }
+
+  uint8_t compiled_bone(int scene_bone) const {
+    const int b = (scene_bone >= 0 && size_t(scene_bone) < bones_.scene_to_compiled.size())
+                      ? bones_.scene_to_compiled[size_t(scene_bone)]
+                      : -1;
+    if (b < 0)
+      fail_in_file(where_, "model '" + bm_.name + "' has a vertex on bone " +
+                               std::to_string(scene_bone) + " which is not in the bone table");
+    return uint8_t(b);
+  }
+
+  void add_triangle(const Triangle& tri) {
+    MeshBuild& mesh = mesh_for(tri.material);
+    const auto texels =
+        texel_coordinates(tri, model_.textures[size_t(mesh.texture)], where_ + ": " + bm_.name);
+    StoredTriangle stored{};
+    for (int i = 0; i < 3; ++i) {
+      const Vertex& v = tri.corners[size_t(i)];
+      if (v.bone < 0 || size_t(v.bone) >= frames_.origin.size())
+        fail_in_file(where_, "model '" + bm_.name + "' has a vertex on unknown bone " +
+                                 std::to_string(v.bone));
+      const uint8_t bone = compiled_bone(v.bone);
+      const glm::mat3& inv = frames_.inverse_rotation[size_t(v.bone)];
+      const glm::vec3 local = bm_.scale * (inv * (v.position - frames_.origin[size_t(v.bone)]));
+      glm::vec3 normal = inv * v.normal;
+      const float len = glm::length(normal);
+      normal = len > 1e-12f ? normal / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      // MDL triangles are clockwise: reverse the corners unless the body says `reverse`.
+      const int slot = bm_.reverse ? i : 2 - i;
+      stored[size_t(slot)] = {int16_t(vertices_.add(bone, local)),
+                              int16_t(mesh.normals.add(bone, normal, min_dot_)),
+                              texels[size_t(i)][0], texels[size_t(i)][1]};
+    }
+    mesh.triangles.push_back(stored);
+  }
+
+  void check_counts() const {
+    if (out_.vertices.size() > size_t(mdl::kMaxVertices))
+      fail_limit(where_, bm_.name, "unique vertices", out_.vertices.size(), mdl::kMaxVertices,
+                 "split it into several $body parts or simplify it");
+    size_t normals = 0;
+    for (const MeshBuild& m : meshes_) normals += m.normals.normals.size();
+    if (normals > size_t(mdl::kMaxVertices))
+      fail_limit(where_, bm_.name, "unique normals", normals, mdl::kMaxVertices,
+                 "split it, smooth it, or raise the normal-merge angle (-a)");
+    if (meshes_.size() > size_t(mdl::kMaxMeshes))
+      fail_limit(where_, bm_.name, "meshes (textures)", meshes_.size(), mdl::kMaxMeshes,
+                 "use fewer textures");
+  }
+
+  // Normals are renumbered so each mesh's run is contiguous, meshes in order (§15).
+  void finish_meshes() {
+    for (MeshBuild& m : meshes_) {
+      const int16_t base = int16_t(out_.normals.size());
+      out_.normals.insert(out_.normals.end(), m.normals.normals.begin(), m.normals.normals.end());
+      out_.normal_bones.insert(out_.normal_bones.end(), m.normals.bones.begin(),
+                               m.normals.bones.end());
+      for (StoredTriangle& tri : m.triangles)
+        for (Corner& c : tri) c.normal = int16_t(c.normal + base);
+      compiled::Mesh mesh;
+      mesh.skin_ref = m.texture;
+      mesh.triangle_count = int(m.triangles.size());
+      mesh.normal_count = int(m.normals.normals.size());
+      mesh.commands = build_strips(m.triangles);
+      out_.meshes.push_back(std::move(mesh));
+    }
+  }
+
+  const Scene& scene_;
+  const BodyModel& bm_;
+  const BoneTable& bones_;
+  const TextureTable& textures_;
+  const compiled::Model& model_;
+  std::string where_;
+  compiled::SubModel out_;
+  VertexPool vertices_;
+  float min_dot_;
+  BindFrames frames_;
+  std::vector<MeshBuild> meshes_;
+};
+
+void check_body_limits(const Scene& scene, const CompileOptions& options) {
+  const auto& parts = scene.game.body_parts;
+  if (parts.size() > size_t(mdl::kMaxBodyParts))
+    fail_in_file(options.source_name, "the model has " + std::to_string(parts.size()) +
+                                          " body parts, the limit is " +
+                                          std::to_string(mdl::kMaxBodyParts));
+  size_t models = 0;
+  for (const BodyPart& part : parts) models += part.models.size();
+  if (models > size_t(mdl::kMaxModels))
+    fail_in_file(options.source_name, "the model has " + std::to_string(models) +
+                                          " body models in total, the limit is " +
+                                          std::to_string(mdl::kMaxModels) +
+                                          "; use fewer $bodygroup entries");
+  for (const BodyPart& part : parts)
+    for (const BodyModel& bm : part.models)
+      if (bm.mesh >= int(scene.meshes.size()))
+        fail_in_file(options.source_name, "body model '" + bm.name + "' names mesh " +
+                                              std::to_string(bm.mesh) + " which does not exist");
+}
+
+} // namespace
+
+compiled::SubModel compile_submodel(const Scene& scene, const BodyModel& body_model,
+                                    const BoneTable& bones, const TextureTable& textures,
+                                    const compiled::Model& model, const CompileOptions& options) {
+  if (body_model.mesh < 0) {
+    compiled::SubModel blank;
+    blank.name = "blank";
+    return blank;
+  }
+  return SubModelBuilder(scene, body_model, bones, textures, model, options).build();
+}
+
+void compile_geometry(const Scene& scene, const BoneTable& bones, const CompileOptions& options,
+                      compiled::Model& model, std::vector<std::string>* messages) {
+  check_body_limits(scene, options);
+  const TextureTable textures = compile_textures(scene, options, model, messages);
+  model.body_parts.clear();
+  int base = 1;
+  for (const BodyPart& part : scene.game.body_parts) {
+    compiled::BodyPart out;
+    out.name = part.name;
+    out.base = base;
+    for (const BodyModel& bm : part.models)
+      out.models.push_back(compile_submodel(scene, bm, bones, textures, model, options));
+    base *= std::max<int>(1, int(part.models.size()));
+    model.body_parts.push_back(std::move(out));
+  }
+}
+
+} // namespace gb::compile
