@@ -14,6 +14,9 @@ namespace gb {
 struct QcReadOptions {
   const FileSource* files = nullptr; // nullptr = the disk
   bool load_textures = true;         // false: materials without images (info, tests)
+  // studiomdl -i: a bone whose parent differs between SMDs keeps its first parent (warning)
+  // instead of failing with "illegal parent bone replacement".
+  bool ignore_parent_errors = false;
 };
 
 // Throws gb::Error("file:line:column: what") for malformed QC, a missing SMD/BMP/include, an
