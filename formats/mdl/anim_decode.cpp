@@ -41,6 +41,13 @@ size_t locate(const Items& items, int64_t frame, size_t& block, int64_t& k, bool
   return anim_valid(header) > k ? block + 1 + size_t(k) : block + size_t(anim_valid(header));
 }
 
+// The walk only moves forward, so the last frame's block is the furthest one read; it counts
+// as used completely (clamped to the stream), so a copy keeps whole blocks.
+size_t used_through(const Items& items, size_t block, size_t value_index, int64_t frame) {
+  const size_t block_end = block + size_t(anim_valid(items.at(block, frame))) + 1;
+  return std::max(value_index + 1, std::min(block_end, items.items.size()));
+}
+
 } // namespace
 
 DecodedChannel decode_channel(std::span<const uint16_t> items, int frame_count,
@@ -63,11 +70,22 @@ DecodedChannel decode_channel(std::span<const uint16_t> items, int frame_count,
       block_first_frame = frame - k;
     }
     out.values.push_back(int16_t(checked.at(value_index, frame)));
-    // The whole block the frame fell in counts as used, so a copy keeps complete blocks.
-    const size_t block_end = block + size_t(anim_valid(checked.at(block, frame))) + 1;
-    out.items_used = std::max({out.items_used, value_index + 1, std::min(block_end, items.size())});
   }
+  out.items_used = used_through(checked, block, value_index, frame_count - 1);
   return out;
+}
+
+size_t channel_items_used(std::span<const uint16_t> items, int frame_count,
+                          const StreamOrigin& origin) {
+  if (frame_count <= 0) return 0;
+  const Items checked{items, origin};
+  size_t block = 0;
+  const int64_t last = frame_count - 1;
+  int64_t k = last;
+  bool pinned = false;
+  const size_t value_index = locate(checked, last, block, k, pinned);
+  checked.at(value_index, last);
+  return used_through(checked, block, value_index, last);
 }
 
 int16_t decode_channel_frame(std::span<const uint16_t> items, int frame,

@@ -30,6 +30,11 @@ struct DecodedChannel {
 DecodedChannel decode_channel(std::span<const uint16_t> items, int frame_count,
                               const StreamOrigin& origin = {});
 
+// DecodedChannel::items_used without the values: walks to the last frame only (the walk never
+// moves back, so that frame's block is the furthest read) and checks it is readable.
+size_t channel_items_used(std::span<const uint16_t> items, int frame_count,
+                          const StreamOrigin& origin = {});
+
 // The stored value of one frame (same walk, one frame).
 int16_t decode_channel_frame(std::span<const uint16_t> items, int frame,
                              const StreamOrigin& origin = {});

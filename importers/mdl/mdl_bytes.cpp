@@ -1,0 +1,53 @@
+#include "importers/mdl/mdl_bytes.h"
+
+#include "core/error.h"
+
+namespace gb::mdl_read {
+
+namespace {
+
+std::vector<uint16_t> items_at_parity(std::string_view data, size_t first) {
+  std::vector<uint16_t> items;
+  if (data.size() < first + 2) return items;
+  items.resize((data.size() - first) / 2);
+  std::memcpy(items.data(), data.data() + first, items.size() * 2);
+  return items;
+}
+
+} // namespace
+
+Bytes::Bytes(std::string_view data, std::string file)
+    : data_(data), file_(std::move(file)), even_items_(items_at_parity(data, 0)),
+      odd_items_(items_at_parity(data, 1)) {}
+
+void Bytes::fail(int64_t at, const std::string& what) const { fail_at_byte(file_, at, what); }
+
+int64_t Bytes::count(int32_t value, const Field& field, int64_t item_size) const {
+  if (value < 0) fail(field.at, field.name + " = " + std::to_string(value) + ": negative count");
+  if (int64_t(value) * item_size > size())
+    fail(field.at, field.name + " = " + std::to_string(value) + ": " + std::to_string(value) +
+                       " x " + std::to_string(item_size) + " bytes cannot fit in the file (" +
+                       std::to_string(size()) + " bytes)");
+  return value;
+}
+
+void Bytes::check_range(int64_t offset, int64_t count, int64_t item_size,
+                        const Field& field) const {
+  // count <= size() first, so count * item_size cannot overflow.
+  const bool inside = offset >= 0 && count >= 0 && offset <= size() && count <= size() &&
+                      count * item_size <= size() - offset;
+  if (!inside)
+    fail(field.at, field.name + " = " + std::to_string(offset) + ": " + std::to_string(count) +
+                       " x " + std::to_string(item_size) +
+                       " bytes there run past the end of the file (" + std::to_string(size()) +
+                       " bytes)");
+}
+
+std::span<const uint16_t> Bytes::items_from(int64_t offset, const Field& field) const {
+  check_range(offset, 1, 2, field);
+  const std::vector<uint16_t>& items = (offset % 2 == 0) ? even_items_ : odd_items_;
+  const size_t first = size_t(offset / 2);
+  return std::span<const uint16_t>(items).subspan(first);
+}
+
+} // namespace gb::mdl_read

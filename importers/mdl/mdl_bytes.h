@@ -1,0 +1,69 @@
+// Bounded access to the bytes of one .mdl file: every read names the field that gave the
+// offset or count, and its byte position, when it would leave the file. All arithmetic is
+// 64-bit, so no offset or count from the file can overflow or wrap.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gb::mdl_read {
+
+// A value read from the file: what it is called and the byte position it was stored at.
+struct Field {
+  std::string name;
+  int64_t at = -1;
+};
+
+class Bytes {
+public:
+  Bytes(std::string_view data, std::string file);
+
+  int64_t size() const { return int64_t(data_.size()); }
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(int64_t at, const std::string& what) const;
+
+  // A count read from `field`: refused when negative, or when `count` items of `item_size`
+  // bytes could not fit in the file at all.
+  int64_t count(int32_t value, const Field& field, int64_t item_size) const;
+
+  // Fails unless `count` items of `item_size` bytes at `offset` (given by `field`) lie inside.
+  void check_range(int64_t offset, int64_t count, int64_t item_size, const Field& field) const;
+
+  template <class T> T read(int64_t offset, const Field& field) const {
+    check_range(offset, 1, int64_t(sizeof(T)), field);
+    T value;
+    std::memcpy(&value, data_.data() + offset, sizeof(T));
+    return value;
+  }
+
+  template <class T>
+  std::vector<T> read_array(int64_t offset, int64_t count, const Field& field) const {
+    check_range(offset, count, int64_t(sizeof(T)), field);
+    std::vector<T> values(static_cast<size_t>(count));
+    if (count > 0) std::memcpy(values.data(), data_.data() + offset, size_t(count) * sizeof(T));
+    return values;
+  }
+
+  // The file from `offset` to its end as 16-bit little-endian items (any byte alignment).
+  std::span<const uint16_t> items_from(int64_t offset, const Field& field) const;
+
+private:
+  std::string_view data_;
+  std::string file_;
+  std::vector<uint16_t> even_items_; // items starting at even byte offsets
+  std::vector<uint16_t> odd_items_;  // items starting at odd byte offsets
+};
+
+// A NUL-padded name field: the text up to the first NUL, or the whole field without one.
+template <size_t N> std::string fixed_name(const char (&field)[N]) {
+  size_t length = 0;
+  while (length < N && field[length] != '\0') ++length;
+  return std::string(field, length);
+}
+
+} // namespace gb::mdl_read
