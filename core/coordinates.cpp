@@ -6,6 +6,7 @@
 #include <cmath>
 #include <initializer_list>
 
+#include <glm/common.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 namespace gb {
