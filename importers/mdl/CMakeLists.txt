@@ -1,6 +1,8 @@
 # GoldSrc .mdl (IDST v10) reader and the MDL -> neutral scene conversion.
 add_library(goldbridge_import_mdl STATIC
   mdl_bytes.cpp
+  mdl_to_scene.cpp
+  mdl_to_scene_game.cpp
   parse_mdl.cpp
   read_geometry.cpp
   read_header.cpp

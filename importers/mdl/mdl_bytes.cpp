@@ -20,7 +20,9 @@ Bytes::Bytes(std::string_view data, std::string file)
     : data_(data), file_(std::move(file)), even_items_(items_at_parity(data, 0)),
       odd_items_(items_at_parity(data, 1)) {}
 
-void Bytes::fail(int64_t at, const std::string& what) const { fail_at_byte(file_, at, what); }
+void Bytes::fail(int64_t at, const std::string& what) const {
+  fail_at_byte(file_, at, what);
+}
 
 int64_t Bytes::count(int32_t value, const Field& field, int64_t item_size) const {
   if (value < 0) fail(field.at, field.name + " = " + std::to_string(value) + ": negative count");

@@ -13,7 +13,10 @@
 namespace gb::mdl_read {
 
 // Position of a header field, for Field{...}.
-#define GB_HEADER_FIELD(name) ::gb::mdl_read::Field{#name, int64_t(offsetof(::gb::mdl::Header, name))}
+#define GB_HEADER_FIELD(name)                                                                      \
+  ::gb::mdl_read::Field {                                                                          \
+#name, int64_t(offsetof(::gb::mdl::Header, name))                                              \
+  }
 
 // The header of an IDST file after ident, version and length were checked.
 mdl::Header read_studio_header(const Bytes& file);

@@ -40,7 +40,9 @@ std::string guess_format(int32_t ident, int32_t version) {
 std::string_view checked_file(std::string_view data, const std::string& name, int32_t want_ident,
                               int64_t header_size, std::vector<std::string>* warnings) {
   int32_t ident = 0, version = 0;
-  if (data.size() < 8) fail_at_byte(name, 0, "too small for a model header (" + std::to_string(data.size()) + " bytes)");
+  if (data.size() < 8)
+    fail_at_byte(name, 0,
+                 "too small for a model header (" + std::to_string(data.size()) + " bytes)");
   std::memcpy(&ident, data.data(), 4);
   std::memcpy(&version, data.data() + 4, 4);
   if (ident == mdl::kIdentSequence && want_ident == mdl::kIdentStudio)
@@ -51,12 +53,15 @@ std::string_view checked_file(std::string_view data, const std::string& name, in
                      guess_format(ident, version) + ": not a GoldSrc studio model file ('" +
                      ident_text(want_ident) + "' version 10)");
   if (int64_t(data.size()) < header_size)
-    fail_at_byte(name, 0, "the header needs " + std::to_string(header_size) + " bytes, the file has " + std::to_string(data.size()));
+    fail_at_byte(name, 0,
+                 "the header needs " + std::to_string(header_size) + " bytes, the file has " +
+                     std::to_string(data.size()));
   int32_t length = 0;
   std::memcpy(&length, data.data() + 72, 4);
   if (length < header_size || length > int64_t(data.size()))
-    fail_at_byte(name, 72, "length = " + std::to_string(length) + " but the file has " +
-                               std::to_string(data.size()) + " bytes (truncated or not a model)");
+    fail_at_byte(name, 72,
+                 "length = " + std::to_string(length) + " but the file has " +
+                     std::to_string(data.size()) + " bytes (truncated or not a model)");
   if (length < int64_t(data.size()) && warnings)
     warnings->push_back(name + ": " + std::to_string(data.size() - size_t(length)) +
                         " bytes after `length` (" + std::to_string(length) + ") ignored");
@@ -84,9 +89,9 @@ std::vector<std::unique_ptr<Bytes>> group_bytes(const MdlSources& sources,
   for (size_t g = 0; g < sources.groups.size(); ++g) {
     const MdlFileData& data = sources.groups[g];
     if (data.bytes.empty()) continue;
-    groups[g + 1] = std::make_unique<Bytes>(
-        checked_file(data.bytes, data.name, mdl::kIdentSequence, sizeof(mdl::SequenceHeader), warnings),
-        data.name);
+    groups[g + 1] = std::make_unique<Bytes>(checked_file(data.bytes, data.name, mdl::kIdentSequence,
+                                                         sizeof(mdl::SequenceHeader), warnings),
+                                            data.name);
   }
   return groups;
 }

@@ -8,7 +8,10 @@ namespace gb::mdl_read {
 
 namespace {
 
-#define GB_MODEL_FIELD(name) Field{label + " " #name, at + int64_t(offsetof(mdl::Model, name))}
+#define GB_MODEL_FIELD(name)                                                                       \
+  Field {                                                                                          \
+    label + " " #name, at + int64_t(offsetof(mdl::Model, name))                                    \
+  }
 
 std::vector<glm::vec3> read_points(const Bytes& file, int64_t offset, int64_t count,
                                    const Field& field) {
@@ -50,7 +53,8 @@ std::vector<compiled::TriangleCommand> read_commands(const Bytes& file, int64_t 
                       std::to_string(v.normindex) + " out of range (" +
                       std::to_string(model.vertices.size()) + " vertices, " +
                       std::to_string(model.normals.size()) + " normals)");
-      command.corners.push_back(compiled::TriangleCommand::Corner{v.vertindex, v.normindex, v.s, v.t});
+      command.corners.push_back(
+          compiled::TriangleCommand::Corner{v.vertindex, v.normindex, v.s, v.t});
     }
     commands.push_back(std::move(command));
     at += 2 + 8 * corners;
@@ -81,17 +85,19 @@ void read_meshes(const Bytes& file, const mdl::Model& m, const std::string& labe
   }
 }
 
-compiled::SubModel read_model(const Bytes& file, int64_t at, const std::string& owner,
-                              size_t bones, int skin_slots) {
+compiled::SubModel read_model(const Bytes& file, int64_t at, const std::string& owner, size_t bones,
+                              int skin_slots) {
   const auto m = file.read<mdl::Model>(at, Field{owner + " modelindex", at});
   compiled::SubModel model;
   model.name = fixed_name(m.name);
   const std::string label = owner + " model '" + model.name + "'";
   const int64_t nv = file.count(m.numverts, GB_MODEL_FIELD(numverts), sizeof(mdl::Vec3));
-  model.vertex_bones = read_bone_bytes(file, m.vertinfoindex, nv, GB_MODEL_FIELD(vertinfoindex), bones);
+  model.vertex_bones =
+      read_bone_bytes(file, m.vertinfoindex, nv, GB_MODEL_FIELD(vertinfoindex), bones);
   model.vertices = read_points(file, m.vertindex, nv, GB_MODEL_FIELD(vertindex));
   const int64_t nn = file.count(m.numnorms, GB_MODEL_FIELD(numnorms), sizeof(mdl::Vec3));
-  model.normal_bones = read_bone_bytes(file, m.norminfoindex, nn, GB_MODEL_FIELD(norminfoindex), bones);
+  model.normal_bones =
+      read_bone_bytes(file, m.norminfoindex, nn, GB_MODEL_FIELD(norminfoindex), bones);
   model.normals = read_points(file, m.normindex, nn, GB_MODEL_FIELD(normindex));
   read_meshes(file, m, label, at, skin_slots, model);
   return model;
@@ -101,8 +107,10 @@ compiled::SubModel read_model(const Bytes& file, int64_t at, const std::string& 
 
 void read_geometry(const Bytes& file, const mdl::Header& h, compiled::Model& model) {
   const int skin_slots = model.skin_families.empty() ? -1 : model.skin_ref_count;
-  const int64_t n = file.count(h.numbodyparts, GB_HEADER_FIELD(numbodyparts), sizeof(mdl::BodyPart));
-  const auto parts = file.read_array<mdl::BodyPart>(h.bodypartindex, n, GB_HEADER_FIELD(bodypartindex));
+  const int64_t n =
+      file.count(h.numbodyparts, GB_HEADER_FIELD(numbodyparts), sizeof(mdl::BodyPart));
+  const auto parts =
+      file.read_array<mdl::BodyPart>(h.bodypartindex, n, GB_HEADER_FIELD(bodypartindex));
   for (size_t p = 0; p < parts.size(); ++p) {
     const int64_t at = h.bodypartindex + int64_t(p * sizeof(mdl::BodyPart));
     compiled::BodyPart part;
@@ -110,7 +118,8 @@ void read_geometry(const Bytes& file, const mdl::Header& h, compiled::Model& mod
     part.base = parts[p].base;
     const std::string label = "body part " + std::to_string(p) + " '" + part.name + "'";
     const Field count_field{label + " nummodels", at + int64_t(offsetof(mdl::BodyPart, nummodels))};
-    const Field index_field{label + " modelindex", at + int64_t(offsetof(mdl::BodyPart, modelindex))};
+    const Field index_field{label + " modelindex",
+                            at + int64_t(offsetof(mdl::BodyPart, modelindex))};
     const int64_t models = file.count(parts[p].nummodels, count_field, sizeof(mdl::Model));
     file.check_range(parts[p].modelindex, models, sizeof(mdl::Model), index_field);
     for (int64_t m = 0; m < models; ++m)

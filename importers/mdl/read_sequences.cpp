@@ -11,9 +11,14 @@ namespace {
 // Beyond Valve's 2048 frames, but small enough that posing every frame stays bounded.
 constexpr int kMaxReaderFrames = 65536;
 
-glm::vec3 vec(const mdl::Vec3& v) { return glm::vec3(v.x, v.y, v.z); }
+glm::vec3 vec(const mdl::Vec3& v) {
+  return glm::vec3(v.x, v.y, v.z);
+}
 
-#define GB_SEQ_FIELD(name) Field{"sequence " + label + " " #name, at + int64_t(offsetof(mdl::SequenceDesc, name))}
+#define GB_SEQ_FIELD(name)                                                                         \
+  Field {                                                                                          \
+    "sequence " + label + " " #name, at + int64_t(offsetof(mdl::SequenceDesc, name))               \
+  }
 
 void read_events(const Bytes& file, const mdl::SequenceDesc& d, const std::string& label,
                  int64_t at, compiled::Sequence& seq) {
@@ -21,14 +26,15 @@ void read_events(const Bytes& file, const mdl::SequenceDesc& d, const std::strin
   for (const mdl::Event& e : file.read_array<mdl::Event>(d.eventindex, n, GB_SEQ_FIELD(eventindex)))
     seq.events.push_back(compiled::Event{e.frame, e.event, fixed_name(e.options)});
   const int64_t np = file.count(d.numpivots, GB_SEQ_FIELD(numpivots), sizeof(mdl::Pivot));
-  for (const mdl::Pivot& p : file.read_array<mdl::Pivot>(d.pivotindex, np, GB_SEQ_FIELD(pivotindex)))
+  for (const mdl::Pivot& p :
+       file.read_array<mdl::Pivot>(d.pivotindex, np, GB_SEQ_FIELD(pivotindex)))
     seq.pivots.push_back(compiled::Pivot{vec(p.org), p.start, p.end});
 }
 
 // One channel's stream, copied out as far as the engine's walk over the sequence's frames
 // reaches (complete blocks), bounded by the end of the file.
-std::vector<uint16_t> read_stream(const Bytes& file, int64_t entry_at, int channel,
-                                  uint16_t offset, int frames, const std::string& what) {
+std::vector<uint16_t> read_stream(const Bytes& file, int64_t entry_at, int channel, uint16_t offset,
+                                  int frames, const std::string& what) {
   const int64_t start = entry_at + offset;
   const Field field{what + " offset", entry_at + 2 * channel};
   const std::span<const uint16_t> items = file.items_from(start, field);
@@ -115,12 +121,13 @@ void read_groups_and_transitions(const Bytes& file, const mdl::Header& h, compil
       file.count(h.numseqgroups, GB_HEADER_FIELD(numseqgroups), sizeof(mdl::SequenceGroup));
   for (const mdl::SequenceGroup& g :
        file.read_array<mdl::SequenceGroup>(h.seqgroupindex, n, GB_HEADER_FIELD(seqgroupindex)))
-    model.sequence_groups.push_back(compiled::SequenceGroup{fixed_name(g.label), fixed_name(g.name)});
+    model.sequence_groups.push_back(
+        compiled::SequenceGroup{fixed_name(g.label), fixed_name(g.name)});
   const int64_t nodes = file.count(h.numtransitions, GB_HEADER_FIELD(numtransitions), 1);
   if (nodes > 0 && nodes * nodes > file.size())
     file.fail(GB_HEADER_FIELD(numtransitions).at,
-              "numtransitions = " + std::to_string(nodes) + ": a " + std::to_string(nodes) +
-                  " x " + std::to_string(nodes) + " table cannot fit in the file");
+              "numtransitions = " + std::to_string(nodes) + ": a " + std::to_string(nodes) + " x " +
+                  std::to_string(nodes) + " table cannot fit in the file");
   model.transition_nodes = int(nodes);
   model.transitions =
       file.read_array<uint8_t>(h.transitionindex, nodes * nodes, GB_HEADER_FIELD(transitionindex));

@@ -5,9 +5,13 @@ namespace gb::mdl_read {
 
 namespace {
 
-glm::vec3 vec(const mdl::Vec3& v) { return glm::vec3(v.x, v.y, v.z); }
+glm::vec3 vec(const mdl::Vec3& v) {
+  return glm::vec3(v.x, v.y, v.z);
+}
 
-std::string at_index(const char* what, size_t i) { return std::string(what) + " " + std::to_string(i); }
+std::string at_index(const char* what, size_t i) {
+  return std::string(what) + " " + std::to_string(i);
+}
 
 // Fails unless `bone` names one of the model's bones.
 void check_bone(const Bytes& file, int64_t at, const std::string& owner, int bone, size_t bones) {
@@ -34,9 +38,8 @@ void read_bones(const Bytes& file, const mdl::Header& h, compiled::Model& model)
       const int32_t ctl = r.bonecontroller[c];
       if (ctl < -1 || ctl >= h.numbonecontrollers)
         file.fail(at + int64_t(offsetof(mdl::Bone, bonecontroller) + 4 * c),
-                  at_index("bone", i) + " '" + bone.name + "': controller " +
-                      std::to_string(ctl) + " does not exist (" +
-                      std::to_string(h.numbonecontrollers) + " controllers)");
+                  at_index("bone", i) + " '" + bone.name + "': controller " + std::to_string(ctl) +
+                      " does not exist (" + std::to_string(h.numbonecontrollers) + " controllers)");
       bone.controller[c] = ctl;
       bone.value[c] = r.value[c];
       bone.scale[c] = r.scale[c];
@@ -48,8 +51,8 @@ void read_bones(const Bytes& file, const mdl::Header& h, compiled::Model& model)
 void read_controllers(const Bytes& file, const mdl::Header& h, compiled::Model& model) {
   const int64_t n = file.count(h.numbonecontrollers, GB_HEADER_FIELD(numbonecontrollers),
                                sizeof(mdl::BoneController));
-  const auto raw =
-      file.read_array<mdl::BoneController>(h.bonecontrollerindex, n, GB_HEADER_FIELD(bonecontrollerindex));
+  const auto raw = file.read_array<mdl::BoneController>(h.bonecontrollerindex, n,
+                                                        GB_HEADER_FIELD(bonecontrollerindex));
   for (size_t i = 0; i < raw.size(); ++i) {
     const int64_t at = h.bonecontrollerindex + int64_t(i * sizeof(mdl::BoneController));
     check_bone(file, at, at_index("bone controller", i), raw[i].bone, model.bones.size());

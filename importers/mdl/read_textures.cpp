@@ -33,18 +33,19 @@ void read_skin_table(const Bytes& file, const mdl::Header& h, compiled::Model& m
   const int64_t refs = file.count(h.numskinref, GB_HEADER_FIELD(numskinref), 2);
   const int64_t families = file.count(h.numskinfamilies, GB_HEADER_FIELD(numskinfamilies), 2);
   if (refs * families * 2 > file.size())
-    file.fail(GB_HEADER_FIELD(numskinfamilies).at,
-              "skin table of " + std::to_string(families) + " x " + std::to_string(refs) +
-                  " entries cannot fit in the file");
-  const auto table = file.read_array<int16_t>(h.skinindex, refs * families, GB_HEADER_FIELD(skinindex));
+    file.fail(GB_HEADER_FIELD(numskinfamilies).at, "skin table of " + std::to_string(families) +
+                                                       " x " + std::to_string(refs) +
+                                                       " entries cannot fit in the file");
+  const auto table =
+      file.read_array<int16_t>(h.skinindex, refs * families, GB_HEADER_FIELD(skinindex));
   model.skin_ref_count = int(refs);
   for (int64_t f = 0; f < families; ++f) {
     std::vector<int16_t> row(table.begin() + f * refs, table.begin() + (f + 1) * refs);
     for (int64_t r = 0; r < refs; ++r)
       if (row[size_t(r)] < 0 || size_t(row[size_t(r)]) >= model.textures.size())
         file.fail(h.skinindex + 2 * (f * refs + r),
-                  "skin family " + std::to_string(f) + " slot " + std::to_string(r) +
-                      ": texture " + std::to_string(row[size_t(r)]) + " does not exist (" +
+                  "skin family " + std::to_string(f) + " slot " + std::to_string(r) + ": texture " +
+                      std::to_string(row[size_t(r)]) + " does not exist (" +
                       std::to_string(model.textures.size()) + " textures)");
     model.skin_families.push_back(std::move(row));
   }
@@ -56,7 +57,8 @@ void read_textures(const Bytes& file, const mdl::Header& h, compiled::Model& mod
   const int64_t n = file.count(h.numtextures, GB_HEADER_FIELD(numtextures), sizeof(mdl::Texture));
   file.check_range(h.textureindex, n, sizeof(mdl::Texture), GB_HEADER_FIELD(textureindex));
   for (int64_t i = 0; i < n; ++i)
-    model.textures.push_back(read_texture(file, h.textureindex + i * int64_t(sizeof(mdl::Texture))));
+    model.textures.push_back(
+        read_texture(file, h.textureindex + i * int64_t(sizeof(mdl::Texture))));
   read_skin_table(file, h, model);
 }
 

@@ -4,4 +4,5 @@ gb_add_test(NAME test_mdl
     pose_test.cpp
     mdl_corpus_test.cpp
     mdl_hostile_test.cpp
+    mdl_to_scene_test.cpp
   LIBS goldbridge_import_mdl goldbridge_mdl_format)

@@ -1,0 +1,16 @@
+// A compiled model (read from .mdl) as the neutral scene, in the SMD frame (coordinates.md):
+// bones at their defaults, one mesh per submodel posed in the bind pose (model space),
+// counter-clockwise triangles, SMD-style uv (v up), one material + Indexed8 image per texture,
+// one animation per sequence x blend with root bones un-turned by -90 degrees about Z, and the
+// game data the file holds (sequences, body parts, skin families, controllers, attachments,
+// hitboxes, eye position, boxes, flags).
+#pragma once
+
+#include "core/scene.h"
+#include "formats/mdl/compiled_model.h"
+
+namespace gb {
+
+Scene mdl_to_scene(const compiled::Model& model);
+
+} // namespace gb
