@@ -148,7 +148,7 @@ void check_pixel_array(std::string_view bytes, const std::string& file, int64_t 
   }
 }
 
-// Copies row `source_row` of the file into row `target_row` of the image, converting BGR(A).
+// Copies one file row into one image row: indices as they are, BGR(A) turned into RGBA.
 void copy_row(const unsigned char* source, int width, int bits, uint8_t* target, bool* any_alpha) {
   if (bits == 8) {
     std::memcpy(target, source, size_t(width));
