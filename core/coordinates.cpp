@@ -79,8 +79,11 @@ void change_game_data(const FrameChange& c, GameData& game) {
     attachment.origin = change_point(c, attachment.origin);
   for (Hitbox& hitbox : game.hitboxes) change_box(c, hitbox.min, hitbox.max);
   game.eye_position = change_point(c, game.eye_position);
-  for (Sequence& sequence : game.sequences) sequence.origin = change_point(c, sequence.origin);
-  // Engine-axis boxes: units only.
+  for (Sequence& sequence : game.sequences) {
+    sequence.origin = change_point(c, sequence.origin);
+    sequence.linear_movement = glm::vec3(glm::dvec3(sequence.linear_movement) * c.scale);
+  }
+  // Engine-axis boxes (and linear movement above): units only.
   for (glm::vec3* corner : {&game.bbox_min, &game.bbox_max, &game.cbox_min, &game.cbox_max})
     *corner = glm::vec3(glm::dvec3(*corner) * c.scale);
 }

@@ -18,8 +18,8 @@
 //    in the wrong place (an attachment in front of the face would end up below it);
 //  - game.eye_position and each sequence's origin: model-space points in the scene's frame,
 //    converted like vertices;
-//  - game.bbox_* / cbox_*: defined in engine axes (scene.h) whatever the scene frame is, so they
-//    keep their axes and are only scaled to the new unit;
+//  - game.bbox_* / cbox_* and each sequence's linear_movement: defined in engine axes
+//    (scene.h) whatever the scene frame is, so they keep their axes and are only scaled;
 //  - controllers' start/end are left alone (degrees for rotations; translation controllers
 //    are engine-axis distances the compiler reads as given).
 // Equal up axes: only the unit scale is applied. Rotations come back as Euler angles from

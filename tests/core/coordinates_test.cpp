@@ -65,6 +65,7 @@ gb::Scene small_character() {
   scene.game.bbox_max = {16, 16, 72};
   gb::Sequence sequence;
   sequence.origin = {1, 2, 3};
+  sequence.linear_movement = {40, 0, 0};
   scene.game.sequences.push_back(sequence);
   return scene;
 }
@@ -244,6 +245,7 @@ TEST(Coordinates, GameDataRules) {
   expect_near(scene.game.bbox_min, glm::vec3(-16, -16, 0) * s, 1e-6f);
   expect_near(scene.game.bbox_max, glm::vec3(16, 16, 72) * s, 1e-6f);
   expect_near(scene.game.sequences[0].origin, glm::vec3(1, 3, -2) * s, 1e-6f);
+  expect_near(scene.game.sequences[0].linear_movement, glm::vec3(40, 0, 0) * s, 1e-6f);
 }
 
 TEST(Coordinates, RefusesNonPositiveUnits) {
