@@ -6,6 +6,7 @@
 #include "core/error.h"
 
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -14,6 +15,31 @@ namespace gb::smd {
 
 inline bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Clinger's fast path for the numbers SMDs are made of ("-12.345678"): at most 9 digits, no
+// exponent, a mantissa up to 2^24. Mantissa and power of ten are then exact floats and one
+// IEEE division rounds correctly, so the result is bit-identical to std::from_chars (the tests
+// check it), at a fraction of the cost. Returns false, consuming nothing, for anything else.
+inline bool parse_plain_decimal(const char*& p, const char* end, float& value) {
+  static constexpr float kPowersOfTen[10] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f,
+                                             1e5f, 1e6f, 1e7f, 1e8f, 1e9f};
+  const char* s = p;
+  const bool negative = s < end && *s == '-';
+  if (negative) ++s;
+  uint32_t mantissa = 0;
+  int digits = 0, decimals = 0;
+  for (; s < end && unsigned(*s - '0') < 10; ++s, ++digits)
+    mantissa = mantissa * 10 + unsigned(*s - '0');
+  if (s < end && *s == '.')
+    for (++s; s < end && unsigned(*s - '0') < 10; ++s, ++digits, ++decimals)
+      mantissa = mantissa * 10 + unsigned(*s - '0');
+  if (digits == 0 || digits > 9 || mantissa > (1u << 24) || (s < end && !is_space(*s)))
+    return false;
+  const float magnitude = float(mantissa) / kPowersOfTen[decimals];
+  value = negative ? -magnitude : magnitude;
+  p = s;
+  return true;
 }
 
 // One line of the file, without its '\n' and without trailing '\r' and blanks.
@@ -106,6 +132,7 @@ public:
   float number(const char* what) {
     skip_spaces();
     float value = 0.0f;
+    if (parse_plain_decimal(p_, end_, value)) return value;
     const char* start = p_ < end_ && *p_ == '+' ? p_ + 1 : p_;
     auto [stop, ec] = std::from_chars(start, end_, value);
     if (ec != std::errc() || stop == start || (stop < end_ && !is_space(*stop)))

@@ -1,0 +1,3 @@
+add_executable(smd_parse_bench smd_parse_bench.cpp)
+target_link_libraries(smd_parse_bench PRIVATE goldbridge_import_smd goldbridge_export_smd)
+target_compile_definitions(smd_parse_bench PRIVATE GOLDBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
