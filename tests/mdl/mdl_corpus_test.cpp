@@ -260,6 +260,24 @@ TEST(MdlCorpus, QuirksAreAcceptedWithWarnings) {
   EXPECT_EQ(groups.sequence_groups[3].name, "models\\duplicate_sequence_groups03.mdl");
 }
 
+TEST(MdlCorpus, TextureFileAloneAndShippedTextureFileIgnored) {
+  GB_REQUIRE_CORPUS(corpus);
+  // Decision: a T.mdl opened by itself is a valid studio header holding only textures; it
+  // reads as such (like null.mdl), with a warning pointing at the main model.
+  std::vector<std::string> warnings;
+  const compiled::Model t = read(corpus / "mdl/assimp-hl1/manT.mdl", &warnings);
+  EXPECT_TRUE(t.bones.empty());
+  EXPECT_EQ(t.textures.size(), 5u);
+  EXPECT_TRUE(any_contains(warnings, "open the main model"));
+  // A texture file next to a model with embedded textures is not used.
+  const std::string sphere = read_file(corpus / "mdl/assimp-hl1/chrome_sphere.mdl");
+  const std::string man_t = read_file(corpus / "mdl/assimp-hl1/manT.mdl");
+  const compiled::Model m = parse_mdl(sphere, man_t, {}, "chrome_sphere.mdl");
+  ASSERT_EQ(m.textures.size(), 1u);
+  EXPECT_EQ(m.textures[0].name, "chrome_texture.bmp");
+  EXPECT_FALSE(m.external_textures);
+}
+
 TEST(MdlCorpus, MissingCompanions) {
   GB_REQUIRE_CORPUS(corpus);
   const fs::path dir = corpus / "mdl/assimp-hl1/duplicate_sequence_groups";
