@@ -1,0 +1,213 @@
+// compile_sequences end to end on small scenes, the transition table (§12) and sequence
+// groups (§13).
+#include "exporters/mdl/sequence_steps.h"
+#include "test_scenes.h"
+
+#include <gtest/gtest.h>
+
+namespace gb::compile {
+namespace {
+
+constexpr float kHalfPi = 1.57079632679f;
+
+Scene two_bone_scene() {
+  Scene scene;
+  scene.bones = {test::make_bone("Root", -1, {1, 2, 3}), test::make_bone("Head", 0, {0, 0, 10})};
+  test::add_body(scene, {0, 1});
+  scene.game.model_name = "models/man.mdl";
+  return scene;
+}
+
+compiled::Model compile(const Scene& scene, std::vector<std::string>* messages = nullptr) {
+  const BoneTable table = build_bone_table(scene, {}, nullptr);
+  compiled::Model model;
+  model.bones = table.bones;
+  // One vertex per bone at the bone origin stands in for compile_geometry's output.
+  compiled::SubModel sub;
+  sub.vertices = {{0, 0, 0}, {0, 0, 0}};
+  sub.vertex_bones = {0, 1};
+  model.body_parts.push_back({"body", 1, {sub}});
+  compile_sequences(scene, table, {}, model, messages);
+  return model;
+}
+
+TEST(Sequences, FrameRangeEventsAndDescriptor) {
+  Scene scene = two_bone_scene();
+  scene.animations.push_back(test::rest_animation(scene, "idle", 10, 5)); // times 5..14
+  Sequence sequence = test::make_sequence("idle", 0);
+  sequence.frame_start = 7;
+  sequence.frame_end = 11;
+  sequence.fps = 12;
+  sequence.loop = true;
+  sequence.activity = 1;
+  sequence.activity_weight = 2;
+  sequence.events = {{8, 1004, "step.wav"}, {20, 5001, ""}};
+  sequence.blend_axes[0] = {kMotionXR, -45, 45};
+  scene.game.sequences.push_back(sequence);
+  std::vector<std::string> messages;
+  const compiled::Model model = compile(scene, &messages);
+  const compiled::Sequence& out = model.sequences[0];
+  EXPECT_EQ(out.frame_count, 5);
+  EXPECT_EQ(out.fps, 12.0f);
+  EXPECT_EQ(out.flags, 1);
+  EXPECT_EQ(out.activity, 1);
+  EXPECT_EQ(out.activity_weight, 2);
+  ASSERT_EQ(out.events.size(), 2u);
+  EXPECT_EQ(out.events[0].frame, 1);
+  EXPECT_EQ(out.events[0].options, "step.wav");
+  EXPECT_EQ(out.events[1].frame, 4); // clamped to the last frame
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("clamped to 11"), std::string::npos) << messages[0];
+  EXPECT_EQ(out.blend_type[0], int32_t(kMotionXR));
+  EXPECT_EQ(out.blend_start[0], -45.0f);
+  EXPECT_EQ(out.blend_end[0], 45.0f);
+  EXPECT_EQ(model.sequence_groups.size(), 1u);
+  EXPECT_EQ(model.sequence_groups[0].label, "default");
+  EXPECT_EQ(model.transition_nodes, 0);
+  EXPECT_FLOAT_EQ(model.bones[0].scale[0], 128.0f / 32767.0f);
+}
+
+TEST(Sequences, AbsentRootTakesUnturnedDefault) {
+  Scene scene = two_bone_scene();
+  Animation animation = test::rest_animation(scene, "idle", 2);
+  animation.bone_present[0] = 0;
+  scene.animations.push_back(animation);
+  scene.game.sequences.push_back(test::make_sequence("idle", 0));
+  const compiled::Model model = compile(scene);
+  for (const std::vector<uint16_t>& channel : model.sequences[0].blends[0][0].channels)
+    EXPECT_TRUE(channel.empty()); // equal to the default: no turn
+  // Bounding box: root vertex at (1,2,3), head vertex 10 above it.
+  EXPECT_EQ(model.sequences[0].bbmin, glm::vec3(1, 2, 3));
+  EXPECT_EQ(model.sequences[0].bbmax, glm::vec3(1, 2, 13));
+}
+
+TEST(Sequences, PresentRootIsTurnedInStreamsAndBox) {
+  Scene scene = two_bone_scene();
+  scene.animations.push_back(test::rest_animation(scene, "idle", 1));
+  scene.game.sequences.push_back(test::make_sequence("idle", 0));
+  const compiled::Model model = compile(scene);
+  const compiled::BoneAnimation& root = model.sequences[0].blends[0][0];
+  EXPECT_FALSE(root.channels[0].empty());
+  EXPECT_FALSE(root.channels[5].empty());
+  EXPECT_NEAR(model.sequences[0].bbmin.x, -2.0f, 1e-5f); // (1,2) turned to (-2,1)
+  EXPECT_NEAR(model.sequences[0].bbmin.y, 1.0f, 1e-5f);
+  // rz delta pi/2 needs a wider range than pi/8: scale = (pi/2)/32767
+  EXPECT_NEAR(model.bones[0].scale[5], kHalfPi / 32767.0f, 1e-9f);
+}
+
+TEST(Sequences, BlendsAreEncodedPerBlend) {
+  Scene scene = two_bone_scene();
+  scene.animations.push_back(test::rest_animation(scene, "a", 3));
+  scene.animations.push_back(test::rest_animation(scene, "b", 3));
+  Sequence sequence = test::make_sequence("aim", 0);
+  sequence.blends.push_back(1);
+  scene.game.sequences.push_back(sequence);
+  const compiled::Model model = compile(scene);
+  ASSERT_EQ(model.sequences[0].blends.size(), 2u);
+  EXPECT_EQ(model.sequences[0].blends[1].size(), 2u);
+}
+
+compiled::Sequence node_sequence(int entry, int exit, bool reversible = false) {
+  compiled::Sequence sequence;
+  sequence.entry_node = entry;
+  sequence.exit_node = exit;
+  sequence.node_flags = reversible ? 1 : 0;
+  return sequence;
+}
+
+TEST(Transitions, ChainMatchesValveCompiledTable) {
+  // assimp sequence_transitions.qc: node 1..4, transition 1 2, 2 3, 3 4.
+  compiled::Model model;
+  for (int n = 1; n <= 4; ++n) model.sequences.push_back(node_sequence(n, n));
+  model.sequences.push_back(node_sequence(1, 2));
+  model.sequences.push_back(node_sequence(2, 3));
+  model.sequences.push_back(node_sequence(3, 4));
+  build_transition_table(model);
+  EXPECT_EQ(model.transition_nodes, 4);
+  EXPECT_EQ(model.transitions,
+            (std::vector<uint8_t>{0, 2, 2, 2, 0, 0, 3, 3, 0, 0, 0, 4, 0, 0, 0, 0}));
+}
+
+TEST(Transitions, ReversibleAndExitOnlyNodes) {
+  compiled::Model model;
+  model.sequences.push_back(node_sequence(2, 2));
+  model.sequences.push_back(node_sequence(1, 2, true));
+  model.sequences.push_back(node_sequence(2, 3)); // node 3 is exit-only: dropped (Valve)
+  build_transition_table(model);
+  EXPECT_EQ(model.transition_nodes, 2);
+  // 2 -> 2 gets "via 1" through the round trip: the literal §12 rule fills the diagonal too.
+  EXPECT_EQ(model.transitions, (std::vector<uint8_t>{0, 2, 1, 1}));
+}
+
+TEST(Transitions, NoNodesNoTable) {
+  compiled::Model model;
+  model.sequences.push_back(node_sequence(0, 0));
+  build_transition_table(model);
+  EXPECT_EQ(model.transition_nodes, 0);
+  EXPECT_TRUE(model.transitions.empty());
+}
+
+// A compiled sequence whose animation counts `bytes` (12 per bone entry + 2 per item).
+compiled::Sequence sized_sequence(size_t bytes, int activity = 0) {
+  compiled::Sequence sequence;
+  sequence.activity = activity;
+  compiled::BoneAnimation bone;
+  bone.channels[0].assign((bytes - 12) / 2, 0);
+  sequence.blends = {{bone}};
+  return sequence;
+}
+
+TEST(SequenceGroups, AutomaticGroupsRespectTheLimit) {
+  Scene scene;
+  scene.game.model_name = "../../compiled_models/man.mdl";
+  scene.game.sequence_group_size_kib = 1;
+  compiled::Model model;
+  model.sequences = {sized_sequence(600, 1), sized_sequence(600), sized_sequence(600),
+                     sized_sequence(300), sized_sequence(200)};
+  EXPECT_EQ(sequence_animation_bytes(model.sequences[1]), 600u);
+  assign_sequence_groups(scene, model, nullptr);
+  EXPECT_EQ(model.sequences[0].group, 0); // activity: stays in the main file
+  EXPECT_EQ(model.sequences[1].group, 1);
+  EXPECT_EQ(model.sequences[2].group, 2); // 600 + 600 > 1024
+  EXPECT_EQ(model.sequences[3].group, 2); // 900 fits
+  EXPECT_EQ(model.sequences[4].group, 3); // 1100 does not
+  ASSERT_EQ(model.sequence_groups.size(), 4u);
+  EXPECT_EQ(model.sequence_groups[0].label, "default");
+  EXPECT_EQ(model.sequence_groups[0].name, "");
+  EXPECT_EQ(model.sequence_groups[1].label, "");
+  EXPECT_EQ(model.sequence_groups[1].name, "models\\man01.mdl");
+  EXPECT_EQ(model.sequence_groups[3].name, "models\\man03.mdl");
+}
+
+TEST(SequenceGroups, GroupOneExistsEvenWhenEmpty) {
+  Scene scene;
+  scene.game.model_name = "man.mdl";
+  scene.game.sequence_group_size_kib = 64;
+  compiled::Model model;
+  model.sequences = {sized_sequence(100, 1), sized_sequence(100, 3)};
+  assign_sequence_groups(scene, model, nullptr);
+  ASSERT_EQ(model.sequence_groups.size(), 2u); // as the corpus man01.mdl
+  EXPECT_EQ(model.sequences[1].group, 0);
+}
+
+TEST(SequenceGroups, ExplicitLabels) {
+  Scene scene;
+  scene.game.model_name = "models\\dup.mdl";
+  scene.game.sequence_groups = {{"default"}, {"walks"}};
+  scene.game.sequence_group_size_kib = 64; // ignored with explicit groups
+  scene.game.sequences.resize(2);
+  scene.game.sequences[1].group = 1;
+  compiled::Model model;
+  model.sequences = {sized_sequence(100), sized_sequence(100)};
+  std::vector<std::string> messages;
+  assign_sequence_groups(scene, model, &messages);
+  ASSERT_EQ(model.sequence_groups.size(), 2u);
+  EXPECT_EQ(model.sequence_groups[1].label, "walks");
+  EXPECT_EQ(model.sequence_groups[1].name, "models\\dup01.mdl");
+  EXPECT_EQ(model.sequences[0].group, 0);
+  EXPECT_EQ(model.sequences[1].group, 1);
+  EXPECT_EQ(messages.size(), 1u);
+}
+
+} // namespace
+} // namespace gb::compile
