@@ -1,7 +1,8 @@
 // SMD parse throughput: `smd_parse_bench [file.smd ...]`. Without arguments it takes the five
 // largest .smd files under $GOLDBRIDGE_CORPUS or ../shared/corpus (beside the project).
 // Each file is read into memory once, then parsed repeatedly; prints the best and median MB/s
-// (1 MB = 10^6 bytes) per file and over all files, and the lossless write speed for scale.
+// (1 MB = 10^6 bytes) per file and over all files, by wall time and by this thread's CPU time
+// (the fairer figure on a shared machine), and the lossless write speed for scale.
 #include "exporters/smd/smd_writer.h"
 #include "importers/smd/smd_reader.h"
 
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <vector>
 
@@ -38,19 +40,37 @@ std::vector<fs::path> largest_smds(const fs::path& corpus, size_t count) {
   return paths;
 }
 
-// Seconds per run: at least `min_runs` runs and at least `min_seconds` in total.
-template <typename Work>
-std::vector<double> time_runs(Work work, int min_runs, double min_seconds) {
-  std::vector<double> seconds;
+// CPU time of this thread: on a shared machine wall time also counts other processes' turns.
+double cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
+}
+
+struct Runs {
+  std::vector<double> wall; // seconds per run, sorted
+  std::vector<double> cpu;
+};
+
+// At least `min_runs` runs and at least `min_seconds` of wall time in total.
+template <typename Work> Runs time_runs(Work work, int min_runs, double min_seconds) {
+  Runs runs;
   double total = 0.0;
-  while (int(seconds.size()) < min_runs || total < min_seconds) {
+  while (int(runs.wall.size()) < min_runs || total < min_seconds) {
     const Clock::time_point start = Clock::now();
+    const double cpu_start = cpu_seconds();
     work();
-    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    total += seconds.back();
+    runs.cpu.push_back(cpu_seconds() - cpu_start);
+    runs.wall.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    total += runs.wall.back();
   }
-  std::sort(seconds.begin(), seconds.end());
-  return seconds;
+  std::sort(runs.wall.begin(), runs.wall.end());
+  std::sort(runs.cpu.begin(), runs.cpu.end());
+  return runs;
+}
+
+double median(const std::vector<double>& sorted) {
+  return sorted[sorted.size() / 2];
 }
 
 double mb_per_s(size_t bytes, double seconds) {
@@ -67,36 +87,39 @@ int main(int argc, char** argv) {
     return 1;
   }
   size_t all_bytes = 0;
-  double all_best = 0.0, all_median = 0.0;
+  double all_best = 0.0, all_median = 0.0, all_cpu = 0.0;
   try {
     for (const fs::path& path : paths) {
       const std::string text = gb::read_file(path);
       size_t sink = 0; // keeps the parse from being optimised away
-      const std::vector<double> parse =
+      const Runs parse =
           time_runs([&] { sink += gb::parse_smd(text, path.string()).bones.size(); }, 10, 1.0);
       const gb::Scene scene = gb::parse_smd(text, path.string());
       const gb::SmdWriteOptions lossless{.lossless = true, .weight_links = true};
-      const std::vector<double> write = time_runs(
+      const Runs write = time_runs(
           [&] {
             sink += scene.meshes.empty() ? gb::write_smd_animation(scene, 0, lossless).size()
                                          : gb::write_smd_reference(scene, 0, lossless).size();
           },
           5, 0.5);
-      std::printf("%-60s %9zu bytes  parse best %7.1f MB/s median %7.1f MB/s (%zu runs)  "
-                  "write %6.1f MB/s  [%zu]\n",
-                  path.filename().string().c_str(), text.size(),
-                  mb_per_s(text.size(), parse.front()),
-                  mb_per_s(text.size(), parse[parse.size() / 2]), parse.size(),
-                  mb_per_s(text.size(), write[write.size() / 2]), sink % 10);
-      all_bytes += text.size();
-      all_best += parse.front();
-      all_median += parse[parse.size() / 2];
+      const size_t bytes = text.size();
+      std::printf("%-24s %8zu B  parse: wall best %6.1f median %6.1f, cpu median %6.1f MB/s "
+                  "(%zu runs)  write: cpu median %6.1f MB/s  [%zu]\n",
+                  path.filename().string().c_str(), bytes, mb_per_s(bytes, parse.wall.front()),
+                  mb_per_s(bytes, median(parse.wall)), mb_per_s(bytes, median(parse.cpu)),
+                  parse.wall.size(), mb_per_s(bytes, median(write.cpu)), sink % 10);
+      all_bytes += bytes;
+      all_best += parse.wall.front();
+      all_median += median(parse.wall);
+      all_cpu += median(parse.cpu);
     }
   } catch (const gb::Error& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 1;
   }
-  std::printf("all %zu files, %zu bytes: parse best %.1f MB/s, median %.1f MB/s\n", paths.size(),
-              all_bytes, mb_per_s(all_bytes, all_best), mb_per_s(all_bytes, all_median));
+  std::printf("all %zu files, %zu bytes: parse wall best %.1f MB/s, wall median %.1f MB/s, "
+              "cpu median %.1f MB/s\n",
+              paths.size(), all_bytes, mb_per_s(all_bytes, all_best),
+              mb_per_s(all_bytes, all_median), mb_per_s(all_bytes, all_cpu));
   return 0;
 }

@@ -23,13 +23,13 @@ void read_links(Fields& fields, int bone_count, Vertex& vertex) {
   fields.peek();
   const int column = fields.column();
   const int links = fields.integer("the weight link count (or the end of the vertex line)");
-  if (links < 0 || links > bone_count)
-    fields.fail(column, "weight link count " + std::to_string(links) + " is not in 0.." +
-                            std::to_string(bone_count));
-  vertex.weights.resize(size_t(links));
-  for (BoneWeight& weight : vertex.weights) {
+  if (links < 0) fields.fail(column, "negative weight link count " + std::to_string(links));
+  // Appended pair by pair: a wrong count fails at the end of the line instead of allocating.
+  for (int link = 0; link < links; ++link) {
+    BoneWeight weight;
     weight.bone = read_bone(fields, bone_count, "the bone index of a weight link");
     weight.weight = fields.number("the weight of a weight link");
+    vertex.weights.push_back(weight);
   }
   fields.expect_end("the weight links");
 }

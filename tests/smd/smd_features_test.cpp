@@ -198,5 +198,31 @@ TEST(SmdFeatures, AnimationFileHasNoMesh) {
   EXPECT_EQ(scene.animations.at(0).frame_count(), 1);
 }
 
+TEST(SmdFeatures, UnquotedAndEmptyBoneNames) {
+  std::string text = replace_all(kTriangle, "\"child\"", "child");
+  text = replace_all(text, "\"second root\"", "\"\"");
+  const Scene scene = parse_smd(text, "t.smd");
+  EXPECT_EQ(scene.bones.at(1).name, "child");
+  EXPECT_EQ(scene.bones.at(2).name, ""); // studiomdl would end the nodes block here (quirk 9)
+  EXPECT_EQ(scene.bones.at(2).parent, -1);
+}
+
+TEST(SmdFeatures, RepeatedLinksToOneBone) {
+  // More links than bones: allowed, every link is kept as written.
+  const std::string text = replace_all(kTriangle, "0 0 0 0 0 0 1 0 0\n",
+                                       "0 0 0 0 0 0 1 0 0 4 0 0.25 0 0.25 0 0.25 0 0.25\n");
+  const Scene scene = parse_smd(text, "t.smd");
+  EXPECT_EQ(scene.meshes.at(0).triangles.at(0).corners[0].weights.size(), 4u);
+}
+
+TEST(SmdFeatures, ReadSmdNamesTheMissingFile) {
+  try {
+    read_smd("/nonexistent/folder/walk.smd");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("walk.smd"), std::string::npos) << error.what();
+  }
+}
+
 } // namespace
 } // namespace gb

@@ -63,6 +63,8 @@ TEST(SmdMalformed, Nodes) {
   expect_smd_error(with("version 1\n", "version 1\ntriangles\nend\n"), 2, 1,
                    "expected a 'nodes' block before");
   expect_smd_error("version 1\n", 2, 1, "expected a 'nodes' block, found the end of the file");
+  expect_smd_error(kGood + "nodes\nend\n", 19, 1, "second 'nodes' block");
+  expect_smd_error(with("nodes\n", "nodes extra\n"), 2, 7, "unexpected 'extra' after nodes");
 }
 
 TEST(SmdMalformed, Skeleton) {
@@ -87,6 +89,10 @@ TEST(SmdMalformed, Triangles) {
                    "expected the bone index of a weight link, found the end of the line");
   expect_smd_error(with("0 0 0 0 0 0 1 0 0", "0 0 0 0 0 0 1 0 0 1 1 0.5 7"), 15, 27,
                    "unexpected '7' after the weight links");
+  expect_smd_error(with("0 0 0 0 0 0 1 0 0", "0 0 0 0 0 0 1 0 0 -1"), 15, 19,
+                   "negative weight link count -1");
+  expect_smd_error(with("0 0 0 0 0 0 1 0 0", "0 0 0 0 0 0 1 0 0 1000000000 0 1"), 15, 33,
+                   "expected the bone index of a weight link, found the end of the line");
   expect_smd_error(with("0 0 0 0 0 0 1 0 0", "0 0 0 0 0 0 1 0 0 x"), 15, 19,
                    "expected the weight link count");
   expect_smd_error(with("1 1 0 0 0 0 1 1 0", "1 1 0 0 0 0 1"), 16, 14,
