@@ -1,0 +1,67 @@
+// The steps of write_gltf, each filling one part of the document. They read two scenes: the
+// caller's `source` (HL frame and units, used for rotations and for extras, which keep the
+// scene's own values) and `converted`, a copy in glTF's Y-up metres (positions, vertices).
+#pragma once
+
+#include "core/scene.h"
+#include "exporters/gltf/gltf_document.h"
+#include "exporters/gltf/gltf_writer.h"
+
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace gb::gltf {
+
+// A local transform in the glTF frame.
+struct NodePose {
+  glm::vec3 translation{0.0f};
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+// The pair of scenes every step reads.
+struct Scenes {
+  const Scene& source;
+  const Scene& converted;
+  const GltfWriteOptions& options;
+};
+
+// Rotation of `source_euler` turned into the glTF frame with the quaternion rule of
+// coordinates.md §5 (exact, unlike going back to Euler angles near gimbal lock); translation
+// taken from the converted pose.
+NodePose node_pose(const BonePose& converted, const BonePose& source, UpAxis source_up);
+// Rest poses of every bone in the glTF frame, and their model-space matrices.
+std::vector<NodePose> rest_node_poses(const Scenes& scenes);
+std::vector<glm::mat4> node_world_matrices(const std::vector<Bone>& bones,
+                                           const std::vector<NodePose>& poses);
+// Per-bone poses of `mesh`'s bind pose (rest poses when the mesh has none).
+std::vector<NodePose> bind_node_poses(const Scenes& scenes, int mesh);
+
+// Bone nodes (node index == bone index), attachment nodes under their bones, the skeleton
+// root node. Returns the root node's index, -1 when the scene has no bones.
+int write_skeleton(Document& doc, const Scenes& scenes);
+// The skin over every bone; -1 when there are no bones.
+int write_skin(Document& doc, const Scenes& scenes, int skeleton_root);
+
+// Materials (index == scene material), their textures, images and samplers.
+void write_materials(Document& doc, const Scenes& scenes);
+// Skin families as KHR_materials_variants: the root list (variant f = skin family f) and a
+// primitive's mappings; null when `material` is no replaced slot.
+void write_variants(Document& doc, const Scene& scene);
+Json variant_mappings(const Scene& scene, int material);
+
+// glTF mesh per scene mesh (-1 for meshes without triangles).
+std::vector<int> write_meshes(Document& doc, const Scenes& scenes);
+// Root nodes carrying the meshes (body part submodels, then meshes no body part uses).
+std::vector<int> write_mesh_nodes(Document& doc, const Scenes& scenes,
+                                  const std::vector<int>& meshes, int skin);
+
+// One animation per sequence and blend; returns how many were written.
+int write_animations(Document& doc, const Scenes& scenes);
+
+// Everything GameData holds, in the scene's own units and axes.
+Json game_data_extras(const Scene& source);
+Json sequence_extras(const Sequence& sequence, int index, int blend);
+
+} // namespace gb::gltf
