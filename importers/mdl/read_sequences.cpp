@@ -20,8 +20,8 @@ glm::vec3 vec(const mdl::Vec3& v) {
     "sequence " + label + " " #name, at + int64_t(offsetof(mdl::SequenceDesc, name))               \
   }
 
-void read_events(const Bytes& file, const mdl::SequenceDesc& d, const std::string& label,
-                 int64_t at, compiled::Sequence& seq) {
+void read_events_and_pivots(const Bytes& file, const mdl::SequenceDesc& d, const std::string& label,
+                            int64_t at, compiled::Sequence& seq) {
   const int64_t n = file.count(d.numevents, GB_SEQ_FIELD(numevents), sizeof(mdl::Event));
   for (const mdl::Event& e : file.read_array<mdl::Event>(d.eventindex, n, GB_SEQ_FIELD(eventindex)))
     seq.events.push_back(compiled::Event{e.frame, e.event, fixed_name(e.options)});
@@ -83,7 +83,7 @@ compiled::Sequence read_sequence(const Bytes& file, const mdl::Header& h, size_t
   seq.flags = d.flags;
   seq.activity = d.activity;
   seq.activity_weight = d.actweight;
-  read_events(file, d, label, at, seq);
+  read_events_and_pivots(file, d, label, at, seq);
   if (d.numframes < 1 || d.numframes > kMaxReaderFrames)
     file.fail(GB_SEQ_FIELD(numframes).at, "sequence " + label + ": numframes " +
                                               std::to_string(d.numframes) + " is not in 1.." +

@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace {
 
@@ -299,6 +301,55 @@ TEST(MdlCorpus, MissingCompanions) {
   EXPECT_TRUE(m.textures.empty());
   EXPECT_EQ(m.body_parts.size(), 2u);
   EXPECT_TRUE(any_contains(warnings, "manT.mdl was not found"));
+}
+
+} // namespace
+
+namespace {
+
+int32_t raw32(const std::string& b, size_t at) {
+  int32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+// Valve's studiomdl writes the streams of a sequence back to back (mdl-v10.md §14), so the
+// items the reader copies for one channel must end exactly where the next channel's stream
+// begins: a check of the stream lengths against the file's own layout, using offsets read
+// straight from the bytes.
+void expect_streams_fill_their_block(const fs::path& path) {
+  SCOPED_TRACE(path.string());
+  const std::string b = read_file(path);
+  const compiled::Model m = read_mdl(path, DiskFileSource());
+  const size_t bones = m.bones.size();
+  for (size_t s = 0; s < m.sequences.size(); ++s) {
+    if (m.sequences[s].group != 0) continue;
+    const size_t desc = size_t(raw32(b, 168)) + 176 * s;
+    const size_t anim = size_t(raw32(b, desc + 124));
+    std::vector<std::pair<size_t, size_t>> streams; // byte start, copied bytes
+    for (size_t blend = 0; blend < m.sequences[s].blends.size(); ++blend)
+      for (size_t bone = 0; bone < bones; ++bone)
+        for (size_t c = 0; c < 6; ++c) {
+          const size_t entry = anim + 12 * (blend * bones + bone);
+          uint16_t offset;
+          std::memcpy(&offset, b.data() + entry + 2 * c, 2);
+          const auto& items = m.sequences[s].blends[blend][bone].channels[c];
+          ASSERT_EQ(offset == 0, items.empty());
+          if (offset != 0) streams.emplace_back(entry + offset, 2 * items.size());
+        }
+    std::sort(streams.begin(), streams.end());
+    for (size_t i = 0; i + 1 < streams.size(); ++i)
+      EXPECT_EQ(streams[i].first + streams[i].second, streams[i + 1].first)
+          << "sequence " << s << " stream at byte " << streams[i].first;
+  }
+}
+
+TEST(MdlCorpus, CopiedStreamsEndWhereTheNextBegins) {
+  GB_REQUIRE_CORPUS(corpus);
+  for (const char* file :
+       {"mdl/assimp-hl1/man.mdl", "mdl/assimp-hl1/chrome_sphere.mdl", "mdl/ns/b_sentry.mdl",
+        "mdl/ns/player/soldier/soldier.mdl", "mdl/ns/hive.mdl", "mdl/ns/v_hmg.mdl"})
+    expect_streams_fill_their_block(corpus / file);
 }
 
 } // namespace
