@@ -28,6 +28,10 @@ struct Items {
 // which every later frame resolves to the same item. Returns the index of the value item.
 size_t locate(const Items& items, int64_t frame, size_t& block, int64_t& k, bool& pinned) {
   uint16_t header = items.at(block, frame);
+  if (anim_total(header) < anim_valid(header)) { // the engines check the first header too
+    k = 0;
+    pinned = true;
+  }
   while (anim_total(header) <= k) {
     k -= anim_total(header);
     block += size_t(anim_valid(header)) + 1;

@@ -61,6 +61,15 @@ TEST(AnimDecode, GuardResetsTheFrameWhenTotalIsBelowValid) {
   EXPECT_EQ(decoded.items_used, items.size());
 }
 
+TEST(AnimDecode, GuardAppliesToTheFirstHeaderToo) {
+  // total 2 < valid 3 on the first header: k = 0 for every frame. Without the guard frame 2
+  // would skip the block and run off the stream.
+  const Items items{anim_header(3, 2), v(5), v(6), v(7)};
+  EXPECT_EQ(decode_channel(items, 3).values, (std::vector<int16_t>{5, 5, 5}));
+  EXPECT_EQ(gb::mdl::decode_channel_frame(items, 2), 5);
+  EXPECT_EQ(gb::mdl::channel_items_used(items, 3), 4u);
+}
+
 TEST(AnimDecode, ValidZeroReadsTheHeaderItselfAsTheEngineDoes) {
   const Items items{anim_header(0, 3)};
   EXPECT_EQ(decode_channel(items, 3).values, (std::vector<int16_t>{0x0300, 0x0300, 0x0300}));
