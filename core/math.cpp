@@ -37,20 +37,23 @@ glm::quat euler_to_quat(const glm::vec3& e) {
 glm::vec3 matrix_to_euler(const glm::mat3& m) {
   const double m20 = m[0][2], m21 = m[1][2], m22 = m[2][2];
   const double m10 = m[0][1], m00 = m[0][0], m01 = m[1][0], m11 = m[1][1];
-  const double sb = std::clamp(-m20, -1.0, 1.0);
-  double a, b, c;
-  b = std::asin(sb);
-  if (std::abs(m20) < 0.999999) {
+  // cos(b) from the first column keeps full precision near b = +-90 degrees, where asin does not.
+  const double cb = std::hypot(m00, m10);
+  const double b = std::atan2(-m20, cb);
+  double a, c;
+  if (cb > 1e-7) {
     a = std::atan2(m21, m22);
     c = std::atan2(m10, m00);
-  } else {
+  } else { // gimbal lock: only a - c (or a + c) is defined; put it all in a
     c = 0.0;
     a = std::atan2(-m20 * m01, m11);
   }
   return glm::vec3(float(a), float(b), float(c));
 }
 
-glm::vec3 quat_to_euler(const glm::quat& q) { return matrix_to_euler(glm::mat3_cast(q)); }
+glm::vec3 quat_to_euler(const glm::quat& q) {
+  return matrix_to_euler(glm::mat3_cast(q));
+}
 
 glm::mat4 pose_matrix(const BonePose& pose) {
   glm::mat4 m(euler_to_matrix(pose.rotation));
@@ -77,10 +80,11 @@ std::vector<glm::mat4> rest_world_matrices(const std::vector<Bone>& bones) {
 }
 
 float wrap_angle(float radians) {
-  const double pi = 3.14159265358979323846;
-  double a = radians;
-  while (a >= pi) a -= 2 * pi;
-  while (a < -pi) a += 2 * pi;
+  // std::remainder is exact and terminates for any finite input; non-finite stays non-finite
+  // (readers refuse NaN and Inf before they get here).
+  const double two_pi = 6.28318530717958647692;
+  double a = std::remainder(double(radians), two_pi); // in [-pi, pi]
+  if (a >= two_pi / 2) a -= two_pi;
   return float(a);
 }
 

@@ -79,16 +79,19 @@ TEST(Math, MatrixToEulerAtGimbalLockKeepsTheRotation) {
         }
 }
 
-// Known limitation of core/math.cpp (not fixed here, reported): for |m20| >= 0.999999 it sets
-// c = 0, which is only exact at b = +-90 degrees; for b within ~1.4e-3 rad of it the rebuilt
-// matrix is off by up to ~2.8e-3. Enable once matrix_to_euler takes the general branch
-// whenever cos(b) = hypot(m00, m10) is not negligible.
-TEST(Math, DISABLED_MatrixToEulerIsAccurateJustInsideTheGimbalThreshold) {
+// Just inside the old |m20| >= 0.999999 threshold, setting c = 0 rebuilt the matrix ~2.8e-3 off.
+TEST(Math, MatrixToEulerIsAccurateJustInsideTheGimbalThreshold) {
   for (double offset : {1e-5, 1e-4, 1e-3, 1.4e-3}) {
     glm::vec3 e(0.7f, float(kPi / 2 - offset), -1.9f);
     glm::mat3 m = gb::euler_to_matrix(e);
     EXPECT_LT(max_difference(gb::euler_to_matrix(gb::matrix_to_euler(m)), m), 1e-5f) << offset;
   }
+}
+
+TEST(Math, WrapAngleTerminatesOnHugeInput) {
+  float w = gb::wrap_angle(1e30f);
+  EXPECT_GE(w, -float(kPi));
+  EXPECT_LE(w, float(kPi));
 }
 
 TEST(Math, WrapAngleIntoMinusPiPi) {
