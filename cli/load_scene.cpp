@@ -1,8 +1,11 @@
 #include "cli/load_scene.h"
 
 #include "core/error.h"
+#include "core/file_source.h"
 #include "core/strings.h"
 #include "importers/bmp/bmp_reader.h"
+#include "importers/mdl/mdl_reader.h"
+#include "importers/mdl/mdl_to_scene.h"
 #include "importers/qc/qc_reader.h"
 #include "importers/smd/smd_reader.h"
 
@@ -22,13 +25,22 @@ static Scene scene_of_image(const std::filesystem::path& path) {
   return scene;
 }
 
+static Scene scene_of_model(const std::filesystem::path& path) {
+  DiskFileSource disk;
+  std::vector<std::string> warnings;
+  Scene scene = mdl_to_scene(read_mdl(path, disk, &warnings));
+  scene.warnings.insert(scene.warnings.begin(), warnings.begin(), warnings.end());
+  return scene;
+}
+
 Scene load_scene(const std::filesystem::path& path) {
   const std::string ext = extension_of(path);
   if (ext == ".smd") return read_smd(path);
   if (ext == ".qc") return read_qc(path);
   if (ext == ".bmp") return scene_of_image(path);
+  if (ext == ".mdl") return scene_of_model(path);
   fail_in_file(path.string(), "unsupported input type '" + ext +
-                                  "' (goldbridge reads .qc, .smd and .bmp here)");
+                                  "' (goldbridge reads .qc, .smd, .bmp and .mdl here)");
 }
 
 } // namespace gb::cli

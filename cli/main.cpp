@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::string info_input;
   bool info_json = false;
   CLI::App* info = app.add_subcommand("info", "Show what a model, SMD, QC or texture holds");
-  info->add_option("file", info_input, "Input file (.qc .smd .bmp)")->required();
+  info->add_option("file", info_input, "Input file (.qc .smd .bmp .mdl)")->required();
   info->add_flag("--json", info_json, "Print JSON instead of text");
 
   gb::cli::CompileRequest compile_request;
