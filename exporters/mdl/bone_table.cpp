@@ -135,6 +135,36 @@ void check_unique_names(const CompileOptions& options, const BoneTable& table) {
                                               "\" after $renamebone: rename only one of them");
 }
 
+// Table order (§8.3): body models in QC order, each appending the bones it uses that are not in
+// the table yet (scene order within a model, so parents come first); then the bones kept for
+// links. Valve's order, which is not the scene's when a later model introduces a bone that an
+// earlier SMD only listed.
+struct TableOrder {
+  std::vector<int> bones;     // scene bone per compiled bone
+  std::vector<int> first_use; // per scene bone: index into the mesh uses, -1 = none
+};
+
+TableOrder table_order(const Scene& scene, const CompileOptions& options,
+                       const std::vector<MeshUse>& uses, std::vector<std::string>* messages) {
+  TableOrder order;
+  order.first_use.assign(scene.bones.size(), -1);
+  std::vector<uint8_t> in_table(scene.bones.size(), 0);
+  auto append_marked = [&](const std::vector<uint8_t>& marked, int use) {
+    for (size_t b = 0; b < marked.size(); ++b)
+      if (marked[b] && !in_table[b]) {
+        in_table[b] = 1;
+        order.first_use[b] = use;
+        order.bones.push_back(int(b));
+      }
+  };
+  for (size_t u = 0; u < uses.size(); ++u)
+    append_marked(bones_used_by_mesh(scene, options, uses[u].mesh), int(u));
+  std::vector<uint8_t> kept = in_table;
+  keep_linked_bones(scene, kept, messages);
+  append_marked(kept, -1);
+  return order;
+}
+
 } // namespace
 
 std::vector<uint8_t> mirrored_scene_bones(const Scene& scene) {
@@ -160,30 +190,21 @@ int find_compiled_bone(const Scene& scene, const BoneTable& table, const std::st
 BoneTable build_bone_table(const Scene& scene, const CompileOptions& options,
                            std::vector<std::string>* messages) {
   const std::vector<MeshUse> uses = meshes_in_use(scene);
-  std::vector<uint8_t> used(scene.bones.size(), 0);
-  std::vector<int> first_use(scene.bones.size(), -1);
-  for (size_t u = 0; u < uses.size(); ++u) {
-    const std::vector<uint8_t> by_mesh = bones_used_by_mesh(scene, options, uses[u].mesh);
-    for (size_t b = 0; b < by_mesh.size(); ++b)
-      if (by_mesh[b] && first_use[b] < 0) first_use[b] = int(u);
-    for (size_t b = 0; b < by_mesh.size(); ++b) used[b] = used[b] || by_mesh[b];
-  }
-  keep_linked_bones(scene, used, messages);
-
+  const TableOrder order = table_order(scene, options, uses, messages);
   const std::vector<uint8_t> mirrored = mirrored_scene_bones(scene);
   const float fallback_scale = uses.empty() ? 1.0f : uses.front().scale;
   BoneTable table;
   table.scene_to_compiled.assign(scene.bones.size(), -1);
-  for (size_t b = 0; b < scene.bones.size(); ++b) {
-    if (!used[b]) continue;
-    const Bone& source = scene.bones[b];
+  for (const int b : order.bones) {
+    const Bone& source = scene.bones[size_t(b)];
     compiled::Bone bone;
     bone.name = renamed(scene, source.name);
     bone.parent = source.parent >= 0 ? table.scene_to_compiled[size_t(source.parent)] : -1;
-    const MeshUse* use = first_use[b] >= 0 ? &uses[size_t(first_use[b])] : nullptr;
-    bone.value = default_value(scene, int(b), use, fallback_scale, mirrored[b] != 0);
-    bone.scene_bone = int(b);
-    table.scene_to_compiled[b] = int(table.bones.size());
+    const int use_index = order.first_use[size_t(b)];
+    const MeshUse* use = use_index >= 0 ? &uses[size_t(use_index)] : nullptr;
+    bone.value = default_value(scene, b, use, fallback_scale, mirrored[size_t(b)] != 0);
+    bone.scene_bone = b;
+    table.scene_to_compiled[size_t(b)] = int(table.bones.size());
     table.bones.push_back(bone);
   }
   check_bone_count(options, table.bones.size());

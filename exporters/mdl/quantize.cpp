@@ -79,8 +79,10 @@ void choose_quantisation_scales(std::span<const SequenceFrames> sequences,
 
 int16_t quantize_delta(float delta, float scale) {
   if (scale == 0.0f) return 0;
-  const double steps = std::trunc(double(delta) / double(scale));
-  return int16_t(std::clamp(steps, -32768.0, 32767.0)); // the clamp only catches rounding
+  // Single-precision division as in studiomdl: the extreme delta then gives exactly +-32767
+  // (a double quotient lands just below it and truncates one step short).
+  const float steps = std::trunc(delta / scale);
+  return int16_t(std::clamp(steps, -32768.0f, 32767.0f)); // the clamp only catches rounding
 }
 
 std::vector<std::vector<compiled::BoneAnimation>>

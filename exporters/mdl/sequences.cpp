@@ -72,9 +72,13 @@ compiled::Sequence describe(const Sequence& sequence, const SequenceFrames& fram
   out.motion_type = sequence.motion;
   out.motion_bone = 0;
   for (size_t axis = 0; axis < 2; ++axis) {
-    out.blend_type[axis] = int32_t(sequence.blend_axes[axis].type);
-    out.blend_start[axis] = sequence.blend_axes[axis].start;
-    out.blend_end[axis] = sequence.blend_axes[axis].end;
+    const BlendAxis& blend = sequence.blend_axes[axis];
+    // An unused second axis stays all zero as Valve writes it (its defaults are 0..1 for axis 0
+    // only); an unused first axis keeps the scene's 0..1.
+    if (axis == 1 && blend.type == 0) continue;
+    out.blend_type[axis] = int32_t(blend.type);
+    out.blend_start[axis] = blend.start;
+    out.blend_end[axis] = blend.end;
   }
   out.group = sequence.group;
   out.entry_node = sequence.entry_node;

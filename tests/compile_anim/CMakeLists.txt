@@ -31,7 +31,13 @@ if(TARGET goldbridge_export_mdl)
 endif()
 
 if(anim_uses_library)
-  gb_add_test(NAME test_compile_anim SOURCES ${anim_tests} LIBS goldbridge_export_mdl)
+  set(anim_libs goldbridge_export_mdl)
+  # Against Valve's output: needs the QC reader (sources) and the MDL reader (reference).
+  if(TARGET goldbridge_import_qc AND TARGET goldbridge_import_mdl)
+    list(APPEND anim_tests valve_compare_test.cpp)
+    list(APPEND anim_libs goldbridge_import_qc goldbridge_import_mdl)
+  endif()
+  gb_add_test(NAME test_compile_anim SOURCES ${anim_tests} LIBS ${anim_libs})
 else()
   gb_add_test(NAME test_compile_anim SOURCES ${anim_tests} ${anim_step_sources}
     LIBS goldbridge_core goldbridge_mdl_format)

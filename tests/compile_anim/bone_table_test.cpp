@@ -46,9 +46,9 @@ TEST(BoneTable, AttachmentBoneKeptWithMessage) {
   std::vector<std::string> messages;
   const BoneTable table = build_bone_table(scene, {}, &messages);
   ASSERT_EQ(table.bones.size(), 5u);
-  EXPECT_EQ(table.bones[4].name, "Arm");
-  EXPECT_EQ(table.bones[3].name, "Gun");
-  EXPECT_EQ(table.bones[3].parent, 0);
+  EXPECT_EQ(table.bones[3].name, "Arm");
+  EXPECT_EQ(table.bones[4].name, "Gun"); // kept bones come after the used ones
+  EXPECT_EQ(table.bones[4].parent, 0);
   ASSERT_EQ(messages.size(), 1u);
   EXPECT_NE(messages[0].find("\"Gun\" kept for attachment 0"), std::string::npos) << messages[0];
   EXPECT_NE(messages[0].find("Valve's studiomdl would drop it"), std::string::npos);
@@ -88,6 +88,19 @@ TEST(BoneTable, MoreThan127BonesIsAnError) {
   scene.bones.pop_back();
   scene.meshes[0].triangles[0] = test::triangle_on(126, {}, {1, 0, 0}, {0, 1, 0});
   EXPECT_EQ(build_bone_table(scene, {}, nullptr).bones.size(), 127u);
+}
+
+TEST(BoneTable, LaterModelsAppendTheirBones) {
+  // Valve's union (§8.3): the first model uses Leg only, the second adds Unused; the table
+  // follows the models, not the scene order, so Arm (first model) precedes Unused.
+  Scene scene = skeleton_scene();
+  test::add_body(scene, {3});
+  const BoneTable table = build_bone_table(scene, {}, nullptr);
+  ASSERT_EQ(table.bones.size(), 5u);
+  EXPECT_EQ(table.bones[3].name, "Arm");
+  EXPECT_EQ(table.bones[4].name, "Unused");
+  EXPECT_EQ(table.bones[4].parent, 1);
+  EXPECT_FLOAT_EQ(table.bones[4].value[1], 1.0f); // scale 1 of the second body model
 }
 
 TEST(BoneTable, WithoutBodyPartsEveryMeshCounts) {
