@@ -137,6 +137,19 @@ TEST(SmdFeatures, BonesMissingFromATimeBlockAreZeroWithAWarning) {
   EXPECT_EQ(scene.bones[1].rest.position, glm::vec3(2.0f));
 }
 
+TEST(SmdFeatures, MissingBoneWarningsAreCappedWithASummary) {
+  std::string text = std::string(kNodes) + "skeleton\n";
+  for (int frame = 0; frame < 20; ++frame)
+    text += "time " + std::to_string(frame) + "\n0 0 0 0 0 0 0\n1 0 0 0 0 0 0\n";
+  text += "end\n";
+  const Scene scene = parse_smd(text, "t.smd");
+  EXPECT_EQ(scene.animations.at(0).frame_count(), 20);
+  ASSERT_EQ(scene.warnings.size(), 9u); // 8 in full, then one line for the other 12
+  EXPECT_EQ(count_warnings(scene, "t.smd:8: ", "1 of 3 bones have no pose ('c')"), 1)
+      << scene.warnings[0];
+  EXPECT_EQ(scene.warnings.back(), "t.smd: 12 more time blocks with bones missing");
+}
+
 TEST(SmdFeatures, GapsInTimesAreZeroFramesWithAWarning) {
   const std::string pose = "0 1 1 1 0 0 0\n1 1 1 1 0 0 0\n2 1 1 1 0 0 0\n";
   const std::string text = std::string(kNodes) + "skeleton\ntime 0\n" + pose + // line 8
