@@ -1,0 +1,10 @@
+add_library(goldbridge_export_qc STATIC
+  qc_file_plan.cpp
+  qc_text_bodies.cpp
+  qc_text_header.cpp
+  qc_text_sequences.cpp
+  qc_writer.cpp
+)
+# The name tables (activities, motion names) are shared with the QC reader.
+target_link_libraries(goldbridge_export_qc PUBLIC goldbridge_core goldbridge_export_smd
+  goldbridge_export_bmp goldbridge_import_qc)

@@ -1,0 +1,107 @@
+// write_qc_project: plan the file names, write the SMDs and BMPs, then the QC last, so that a
+// QC on disk always names companions that exist.
+#include "exporters/qc/qc_writer.h"
+
+#include "core/error.h"
+#include "core/files.h"
+#include "exporters/bmp/bmp_writer.h"
+#include "exporters/qc/qc_file_plan.h"
+#include "exporters/qc/qc_text.h"
+
+namespace gb {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_companion(const fs::path& dir, const fs::path& relative, const std::string& bytes) {
+  const fs::path path = dir / relative;
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) fail_in_file(path.parent_path().string(), "cannot create folder: " + ec.message());
+  write_file_atomic(path, bytes);
+}
+
+// Bones the animation animates and their ancestors (so that parents still match on reading).
+Scene animation_scene(const Scene& scene, int animation) {
+  const Animation& source = scene.animations[size_t(animation)];
+  std::vector<uint8_t> keep(scene.bones.size(), 0);
+  for (size_t b = scene.bones.size(); b-- > 0;) {
+    if (b < source.bone_present.size() && source.bone_present[b]) keep[b] = 1;
+    if (keep[b] && scene.bones[b].parent >= 0) keep[size_t(scene.bones[b].parent)] = 1;
+  }
+  Scene out;
+  std::vector<int> index(scene.bones.size(), -1);
+  std::vector<int> kept;
+  for (size_t b = 0; b < scene.bones.size(); ++b) {
+    if (!keep[b]) continue;
+    Bone bone = scene.bones[b];
+    bone.parent = bone.parent >= 0 ? index[size_t(bone.parent)] : -1;
+    index[b] = int(out.bones.size());
+    kept.push_back(int(b));
+    out.bones.push_back(bone);
+  }
+  Animation reduced = source;
+  reduced.bone_count = int(kept.size());
+  reduced.bone_present.assign(kept.size(), 0);
+  reduced.poses.clear();
+  for (int f = 0; f < source.frame_count(); ++f)
+    for (int b : kept) reduced.poses.push_back(source.pose(f, b));
+  for (size_t k = 0; k < kept.size(); ++k)
+    reduced.bone_present[k] =
+        size_t(kept[k]) < source.bone_present.size() && source.bone_present[size_t(kept[k])];
+  out.animations.push_back(std::move(reduced));
+  return out;
+}
+
+bool animates_every_bone(const Scene& scene, int animation) {
+  const Animation& source = scene.animations[size_t(animation)];
+  if (source.bone_count != int(scene.bones.size())) return false;
+  for (uint8_t present : source.bone_present)
+    if (!present) return false;
+  return true;
+}
+
+void write_smds(const qcw::FilePlan& plan, const fs::path& dir, const SmdWriteOptions& options) {
+  const Scene& scene = plan.scene;
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    if (plan.write_mesh[m])
+      write_companion(dir, plan.mesh_files[m], write_smd_reference(scene, int(m), options));
+  for (size_t a = 0; a < scene.animations.size(); ++a) {
+    if (!plan.write_animation[a]) continue;
+    const std::string text = animates_every_bone(scene, int(a))
+                                 ? write_smd_animation(scene, int(a), options)
+                                 : write_smd_animation(animation_scene(scene, int(a)), 0, options);
+    write_companion(dir, plan.animation_files[a], text);
+  }
+}
+
+void write_images(const qcw::FilePlan& plan, const fs::path& dir) {
+  for (size_t i = 0; i < plan.scene.images.size(); ++i) {
+    if (plan.image_files[i].empty()) continue;
+    const std::string bytes = write_bmp(plan.scene.images[i]);
+    for (const auto& file : plan.image_files[i]) write_companion(dir, file, bytes);
+  }
+}
+
+} // namespace
+
+void write_qc_project(const Scene& scene, const fs::path& qc_path, const QcWriteOptions& options) {
+  if (scene.coordinates.up != UpAxis::Z)
+    fail_in_file(qc_path.string(), "the scene is Y-up; convert it to Half-Life axes (Z up) first");
+  const qcw::FilePlan plan = qcw::plan_files(scene);
+  const fs::path dir = qc_path.parent_path().empty() ? fs::path(".") : qc_path.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir / plan.cd, ec); // `..` in SMD names climbs out of it
+  if (ec) fail_in_file((dir / plan.cd).string(), "cannot create folder: " + ec.message());
+  write_smds(plan, dir, options.smd);
+  write_images(plan, dir);
+  std::string text;
+  qcw::write_header(plan, text);
+  qcw::write_bodies(plan, text);
+  qcw::write_links(plan, text);
+  qcw::write_sequences(plan, text);
+  write_file_atomic(qc_path, text);
+}
+
+} // namespace gb
