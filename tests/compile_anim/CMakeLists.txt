@@ -34,7 +34,7 @@ if(anim_uses_library)
   set(anim_libs goldbridge_export_mdl)
   # Against Valve's output: needs the QC reader (sources) and the MDL reader (reference).
   if(TARGET goldbridge_import_qc AND TARGET goldbridge_import_mdl)
-    list(APPEND anim_tests valve_compare_test.cpp)
+    list(APPEND anim_tests reference_compare_test.cpp valve_compare_test.cpp)
     list(APPEND anim_libs goldbridge_import_qc goldbridge_import_mdl)
   endif()
   gb_add_test(NAME test_compile_anim SOURCES ${anim_tests} LIBS ${anim_libs})
