@@ -263,6 +263,24 @@ void check_body_limits(const Scene& scene, const CompileOptions& options) {
 
 } // namespace
 
+std::string fit_path_name(const std::string& name, size_t limit, const std::string& what,
+                          const std::string& where, std::vector<std::string>* messages) {
+  if (name.size() <= limit) return name;
+  std::string shorter = name;
+  while (shorter.size() > limit) {
+    const size_t slash = shorter.find_first_of("/\\");
+    if (slash == std::string::npos)
+      fail_in_file(where, what + " '" + name + "' is " + std::to_string(name.size()) +
+                              " bytes long, the limit is " + std::to_string(limit) +
+                              "; shorten it");
+    shorter.erase(0, slash + 1);
+  }
+  if (messages)
+    messages->push_back(where + ": " + what + " '" + name + "' is longer than " +
+                        std::to_string(limit) + " bytes; stored as '" + shorter + "'");
+  return shorter;
+}
+
 compiled::SubModel compile_submodel(const Scene& scene, const BodyModel& body_model,
                                     const BoneTable& bones, const TextureTable& textures,
                                     const compiled::Model& model, const CompileOptions& options) {
@@ -284,8 +302,11 @@ void compile_geometry(const Scene& scene, const BoneTable& bones, const CompileO
     compiled::BodyPart out;
     out.name = part.name;
     out.base = base;
-    for (const BodyModel& bm : part.models)
+    for (const BodyModel& bm : part.models) {
       out.models.push_back(compile_submodel(scene, bm, bones, textures, model, options));
+      out.models.back().name = fit_path_name(out.models.back().name, mdl::kLongName - 1,
+                                             "model name", options.source_name, messages);
+    }
     base *= std::max<int>(1, int(part.models.size()));
     model.body_parts.push_back(std::move(out));
   }

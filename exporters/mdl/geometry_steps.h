@@ -25,7 +25,8 @@ using StoredTriangle = std::array<Corner, 3>; // corners in stored (engine, cloc
 
 constexpr float kVertexMergeDistance = 0.001f; // per coordinate, bone-local units
 
-inline bool operator==(const Corner& a, const Corner& b) {
+// Two corners are the same only if every field is (§14).
+inline bool same_corner(const Corner& a, const Corner& b) {
   return a.vertex == b.vertex && a.normal == b.normal && a.s == b.s && a.t == b.t;
 }
 
@@ -56,6 +57,13 @@ std::vector<compiled::TriangleCommand> build_strips(const std::vector<StoredTria
 std::vector<StoredTriangle> decode_commands(const std::vector<compiled::TriangleCommand>& commands);
 
 // ---- geometry.cpp ----
+
+// Names that are paths (header name, submodel names: the SMD path as the QC writes it) and do
+// not fit a `limit`-byte field: leading folders are dropped until the rest fits, with a message
+// (no engine loads anything by these names; Valve's compiler overflows the field instead).
+// Throws gb::Error naming the name and the limit when even the file name is too long.
+std::string fit_path_name(const std::string& name, size_t limit, const std::string& what,
+                          const std::string& where, std::vector<std::string>* messages);
 
 compiled::SubModel compile_submodel(const Scene& scene, const BodyModel& body_model,
                                     const BoneTable& bones, const TextureTable& textures,

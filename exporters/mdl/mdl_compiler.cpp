@@ -5,6 +5,7 @@
 #include "exporters/mdl/mdl_compiler.h"
 #include "core/error.h"
 #include "exporters/mdl/compile_steps.h"
+#include "exporters/mdl/geometry_steps.h"
 #include "formats/mdl/mdl_layout.h"
 
 #include <algorithm>
@@ -14,7 +15,8 @@ namespace gb {
 namespace {
 
 // $modelname with its extension replaced by .mdl (§4); the source's name when there is none.
-std::string header_name(const Scene& scene, const CompileOptions& options) {
+std::string header_name(const Scene& scene, const CompileOptions& options,
+                        std::vector<std::string>* messages) {
   std::string name = scene.game.model_name;
   if (name.empty()) name = std::filesystem::path(options.source_name).filename().string();
   if (name.empty()) name = "model";
@@ -22,12 +24,8 @@ std::string header_name(const Scene& scene, const CompileOptions& options) {
   const size_t dot = name.find_last_of('.');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) name.erase(dot);
   name += ".mdl";
-  if (name.size() > size_t(mdl::kLongName - 1))
-    fail_in_file(options.source_name, "$modelname '" + name + "' is " +
-                                          std::to_string(name.size()) +
-                                          " bytes long, the header holds " +
-                                          std::to_string(mdl::kLongName - 1) + "; shorten it");
-  return name;
+  return compile::fit_path_name(name, mdl::kLongName - 1, "$modelname", options.source_name,
+                                messages);
 }
 
 void check_count(const CompileOptions& options, size_t count, int limit, const std::string& what,
@@ -68,7 +66,7 @@ void check_model_limits(const compiled::Model& model, const CompileOptions& opti
 compiled::Model compile_model(const Scene& scene, const CompileOptions& options,
                               std::vector<std::string>* messages) {
   compiled::Model model;
-  model.name = header_name(scene, options);
+  model.name = header_name(scene, options, messages);
   const compile::BoneTable table = compile::build_bone_table(scene, options, messages);
   model.bones = table.bones;
   compile::compile_geometry(scene, table, options, model, messages);

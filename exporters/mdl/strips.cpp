@@ -33,7 +33,7 @@ Links find_neighbours(const std::vector<StoredTriangle>& tris) {
       for (size_t j = i + 1; j < tris.size() && links[i][e].triangle < 0; ++j) {
         for (int k = 0; k < 3; ++k) {
           if (links[j][k].triangle >= 0) continue;
-          if (tris[j][k] == to && tris[j][(k + 1) % 3] == from) {
+          if (same_corner(tris[j][k], to) && same_corner(tris[j][(k + 1) % 3], from)) {
             links[i][e] = {int(j), k};
             links[j][k] = {int(i), e};
             break;
