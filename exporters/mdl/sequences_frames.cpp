@@ -140,6 +140,24 @@ void note_short_blend(const Animation& animation, const Sequence& sequence, size
                       ": missing frames repeat its nearest frame");
 }
 
+// Valve fills table bones an animation lacks with their default pose (§8.5) without a word;
+// that is almost always an export mistake, so say which bones it hit.
+void note_absent_bones(const Animation& animation, const Sequence& sequence, const BoneTable& table,
+                       std::vector<std::string>* messages) {
+  if (!messages || animation.bone_present.empty()) return;
+  std::string names;
+  int count = 0;
+  for (const compiled::Bone& bone : table.bones) {
+    if (bone_present(animation, bone.scene_bone)) continue;
+    if (++count <= 3) names += (count > 1 ? ", \"" : "\"") + bone.name + "\"";
+  }
+  if (count == 0) return;
+  if (count > 3) names += " and " + std::to_string(count - 3) + " more";
+  messages->push_back("sequence \"" + sequence.name + "\": animation \"" + animation.name +
+                      "\" does not animate " + names +
+                      ": default pose used (a root bone is then not turned)");
+}
+
 } // namespace
 
 SequenceFrames read_sequence_frames(const Scene& scene, const Sequence& sequence,
@@ -156,6 +174,7 @@ SequenceFrames read_sequence_frames(const Scene& scene, const Sequence& sequence
   for (size_t b = 0; b < sequence.blends.size(); ++b) {
     const Animation& animation = blend_animation(scene, sequence, b, file);
     if (b > 0) note_short_blend(animation, sequence, b, range, messages);
+    note_absent_bones(animation, sequence, table, messages);
     frames.blends.push_back(read_blend(animation, range, sequence, table, mirrored));
   }
   return frames;

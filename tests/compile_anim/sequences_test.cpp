@@ -73,7 +73,10 @@ TEST(Sequences, AbsentRootTakesUnturnedDefault) {
   animation.bone_present[0] = 0;
   scene.animations.push_back(animation);
   scene.game.sequences.push_back(test::make_sequence("idle", 0));
-  const compiled::Model model = compile(scene);
+  std::vector<std::string> messages;
+  const compiled::Model model = compile(scene, &messages);
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_NE(messages[0].find("does not animate \"Root\""), std::string::npos) << messages[0];
   for (const std::vector<uint16_t>& channel : model.sequences[0].blends[0][0].channels)
     EXPECT_TRUE(channel.empty()); // equal to the default: no turn
   // Bounding box: root vertex at (1,2,3), head vertex 10 above it.
