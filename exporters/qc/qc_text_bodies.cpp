@@ -28,7 +28,7 @@ uint32_t written_flags(const Material& material) {
 
 class BodyWriter {
 public:
-  BodyWriter(const FilePlan& plan, std::string& out) : plan_(plan), scene_(plan.scene), out_(out) {}
+  BodyWriter(const FilePlan& plan, std::string& out) : scene_(plan.scene), out_(out) {}
 
   void write() {
     for (const auto& part : scene_.game.body_parts) {
@@ -132,7 +132,6 @@ private:
     out_ += "}\n";
   }
 
-  const FilePlan& plan_;
   const Scene& scene_;
   std::string& out_;
   std::set<int> introduced_;

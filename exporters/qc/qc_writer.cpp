@@ -8,6 +8,8 @@
 #include "exporters/qc/qc_file_plan.h"
 #include "exporters/qc/qc_text.h"
 
+#include <algorithm>
+
 namespace gb {
 
 namespace fs = std::filesystem;
@@ -84,11 +86,54 @@ void write_images(const qcw::FilePlan& plan, const fs::path& dir) {
   }
 }
 
+[[noreturn]] void fail_scene(const fs::path& qc, const std::string& what) {
+  fail_in_file(qc.string(), "cannot write this scene: " + what);
+}
+
+// Indices the writer follows must be in range, so that a malformed scene is an error, not a
+// crash.
+void check_scene(const Scene& scene, const fs::path& qc) {
+  const size_t bones = scene.bones.size();
+  for (const auto& part : scene.game.body_parts)
+    for (const auto& model : part.models)
+      if (model.mesh >= int(scene.meshes.size()))
+        fail_scene(qc, "body model '" + model.name + "' names mesh " + std::to_string(model.mesh));
+  for (const auto& mesh : scene.meshes) {
+    if (mesh.bind_pose.size() != bones) fail_scene(qc, "mesh '" + mesh.name + "' bind pose size");
+    for (const auto& triangle : mesh.triangles) {
+      if (triangle.material < 0 || triangle.material >= int(scene.materials.size()))
+        fail_scene(qc,
+                   "mesh '" + mesh.name + "' uses material " + std::to_string(triangle.material));
+      for (const auto& corner : triangle.corners)
+        if (corner.bone < 0 || size_t(corner.bone) >= bones)
+          fail_scene(qc, "mesh '" + mesh.name + "' uses bone " + std::to_string(corner.bone));
+    }
+  }
+  for (const auto& material : scene.materials)
+    if (material.image >= int(scene.images.size()))
+      fail_scene(qc,
+                 "material '" + material.name + "' names image " + std::to_string(material.image));
+  for (const auto& animation : scene.animations)
+    if (size_t(animation.bone_count) != bones || animation.bone_present.size() != bones ||
+        animation.poses.size() % std::max<size_t>(bones, 1) != 0)
+      fail_scene(qc, "animation '" + animation.name + "' does not match the bone table");
+  for (const auto& seq : scene.game.sequences)
+    for (int blend : seq.blends)
+      if (blend < 0 || blend >= int(scene.animations.size()))
+        fail_scene(qc, "sequence '" + seq.name + "' names animation " + std::to_string(blend));
+  for (const auto& group : scene.game.texture_groups)
+    for (const auto& family : group.families)
+      for (int m : family)
+        if (m < 0 || m >= int(scene.materials.size()))
+          fail_scene(qc, "texture group '" + group.name + "' names material " + std::to_string(m));
+}
+
 } // namespace
 
 void write_qc_project(const Scene& scene, const fs::path& qc_path, const QcWriteOptions& options) {
   if (scene.coordinates.up != UpAxis::Z)
     fail_in_file(qc_path.string(), "the scene is Y-up; convert it to Half-Life axes (Z up) first");
+  check_scene(scene, qc_path);
   const qcw::FilePlan plan = qcw::plan_files(scene);
   const fs::path dir = qc_path.parent_path().empty() ? fs::path(".") : qc_path.parent_path();
   std::error_code ec;

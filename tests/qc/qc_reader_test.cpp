@@ -134,6 +134,44 @@ TEST(QcReader, BraceOnTheNextLineIsTheSequenceBlock) {
   EXPECT_TRUE(scene.game.sequences[0].loop);
 }
 
+TEST(QcReader, SingleLineEventDoesNotSwallowTheNextOption) {
+  auto files = with_smds();
+  gb::Scene scene =
+      read(files, "$cd src\n$body b ref\n$sequence s walk event 5 10 fps 20 event 6 11 \"x\"\n");
+  const gb::Sequence& seq = scene.game.sequences.at(0);
+  ASSERT_EQ(seq.events.size(), 2u);
+  EXPECT_EQ(seq.events[0].options, "");
+  EXPECT_EQ(seq.fps, 20.0f);
+  EXPECT_EQ(seq.events[1].options, "x");
+}
+
+TEST(QcReader, TexturesWithoutCdtextureComeFromTheCdFolderThenTheSmdFolder) {
+  auto files = with_smds();
+  files.add(
+      "m/meshes/ref3.smd",
+      std::string(kReference).replace(std::string(kReference).find("Skin.bmp"), 8, "near.bmp"));
+  files.add("m/src/SKIN.BMP", "not a bmp");
+  files.add("m/meshes/near.bmp", "not a bmp either");
+  files.add("m/model.qc", "$cd src\n$body a ref\n$body b ../meshes/ref3\n");
+  gb::QcReadOptions options;
+  options.files = &files;
+  try {
+    gb::read_qc("m/model.qc", options);
+    FAIL();
+  } catch (const gb::Error& e) {
+    // Found (case ignored) in the $cd folder, so the BMP reader is what fails, on that file.
+    EXPECT_NE(e.where().file.find("SKIN.BMP"), std::string::npos) << e.what();
+  }
+  files.add("m/src/SKIN.BMP", "");
+  files.add("m/model.qc", "$cd src\n$body b ../meshes/ref3\n");
+  try {
+    gb::read_qc("m/model.qc", options);
+    FAIL();
+  } catch (const gb::Error& e) {
+    EXPECT_NE(e.where().file.find("meshes/near.bmp"), std::string::npos) << e.what();
+  }
+}
+
 TEST(QcReader, BonesMergeByNameAndAnimationsMapToThem) {
   auto files = with_smds();
   gb::Scene scene = read(files, "$cd src\n$body a ref\n$body b ref2\n$sequence s walk\n");

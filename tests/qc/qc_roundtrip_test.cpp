@@ -91,6 +91,15 @@ TEST(QcRoundTrip, ClashingAndUnsafeNamesGetTheirOwnFiles) {
   EXPECT_GE(back.materials[0].image, 0);
 }
 
+TEST(QcRoundTrip, BadIndicesAreAnErrorNotACrash) {
+  gb::Scene scene;
+  gb::Sequence seq;
+  seq.name = "s";
+  seq.blends = {3};
+  scene.game.sequences.push_back(seq);
+  EXPECT_THROW(gb::write_qc_project(scene, gb::test::scratch_dir("qc_bad") / "x.qc"), gb::Error);
+}
+
 TEST(QcRoundTrip, YUpSceneIsRefused) {
   gb::Scene scene;
   scene.coordinates.up = gb::UpAxis::Y;
