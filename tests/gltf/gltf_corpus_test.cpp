@@ -57,6 +57,8 @@ std::filesystem::path export_model(const std::filesystem::path& file,
   *animations = blend_count(scene);
   const std::filesystem::path out = folder / (file.stem().string() + ".glb");
   write_gltf(scene, out, GltfWriteOptions{});
+  // The text form once for a model with skin families and external textures.
+  if (file.stem() == "man") write_gltf(scene, folder / "man.gltf", GltfWriteOptions{});
   return out;
 }
 
@@ -81,6 +83,7 @@ TEST(GltfCorpus, EveryGoldSrcModelExportsAndValidates) {
     outputs.push_back(out);
   }
   EXPECT_GE(outputs.size(), 20u);
+  if (std::filesystem::exists(folder / "man.gltf")) outputs.push_back(folder / "man.gltf");
   ValidatorRun run = run_gltf_validator(outputs);
   if (!run.available) {
     if (std::getenv("GOLDBRIDGE_CORPUS")) FAIL() << run.why_not;

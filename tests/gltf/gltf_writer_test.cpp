@@ -85,6 +85,28 @@ void check_skeleton(const tinygltf::Model& model) {
   EXPECT_EQ(model.nodes[1].children, std::vector<int>{muzzle});
 }
 
+// The quad's uv: SMD v = 0 at the bottom becomes glTF v = 1 (top-left origin); and its
+// triangles stay counter-clockwise: the right-hand face normal agrees with the vertex normals.
+void check_quad_corners(const tinygltf::Model& model, const tinygltf::Primitive& p) {
+  std::vector<float> positions = accessor_floats(model, p.attributes.at("POSITION"));
+  std::vector<float> normals = accessor_floats(model, p.attributes.at("NORMAL"));
+  std::vector<float> uvs = accessor_floats(model, p.attributes.at("TEXCOORD_0"));
+  for (size_t v = 0; v < uvs.size() / 2; ++v)
+    EXPECT_EQ(uvs[v * 2 + 1], positions[v * 3 + 1] < 0.2f ? 1.0f : 0.0f) << "corner " << v;
+  std::vector<uint32_t> indices = accessor_indices(model, p.indices);
+  auto at = [&](uint32_t i) {
+    return glm::vec3(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2]);
+  };
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    glm::vec3 face =
+        glm::cross(at(indices[t + 1]) - at(indices[t]), at(indices[t + 2]) - at(indices[t]));
+    glm::vec3 normal(normals[indices[t] * 3], normals[indices[t] * 3 + 1],
+                     normals[indices[t] * 3 + 2]);
+    EXPECT_GT(glm::dot(face, normal), 0.0f) << "triangle " << t / 3;
+    EXPECT_GT(normal.z, 0.99f) << "the quad faced -Y in the SMD frame, so +Z in glTF";
+  }
+}
+
 void check_meshes(const tinygltf::Model& model) {
   Scene scene = gltf_test_scene();
   const char* names[] = {"body/quad", "body/other"};
@@ -99,6 +121,7 @@ void check_meshes(const tinygltf::Model& model) {
       EXPECT_EQ(positions.maxValues.size(), 3u);
       EXPECT_EQ(positions.count, 4u) << "a quad has four unique corners";
       EXPECT_TRUE(p.extensions.count("KHR_materials_variants"));
+      if (m == 0) check_quad_corners(model, p);
     }
     expect_same_points(skinned_positions(model, model.nodes[size_t(node)]),
                        expected_positions(scene, m));
