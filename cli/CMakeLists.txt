@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(goldbridge_cli_commands STATIC
   compile_command.cpp
+  convert_command.cpp
   info.cpp
   load_scene.cpp
 )

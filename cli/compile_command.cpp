@@ -29,7 +29,8 @@ fs::path run_compile(const CompileRequest& request) {
   fs::path output = request.output ? *request.output : default_output(scene, request.qc);
   write_model_files(files, output);
   if (!request.quiet) {
-    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    for (const std::string& warning : scene.warnings)
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
     for (const std::string& message : messages) std::printf("%s\n", message.c_str());
     std::printf("wrote %s (%zu bytes)\n", output.string().c_str(), files.main.size());
   }

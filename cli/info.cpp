@@ -46,12 +46,9 @@ static Json describe_textures(const Scene& scene) {
 static Json describe_sequences(const Scene& scene) {
   Json sequences = Json::array();
   for (const Sequence& sequence : scene.game.sequences) {
-    Json entry = {{"name", sequence.name},
-                  {"frames", sequence_frames(scene, sequence)},
-                  {"fps", sequence.fps},
-                  {"blends", sequence.blends.size()},
-                  {"loop", sequence.loop},
-                  {"events", sequence.events.size()}};
+    Json entry = {{"name", sequence.name}, {"frames", sequence_frames(scene, sequence)},
+                  {"fps", sequence.fps},   {"blends", sequence.blends.size()},
+                  {"loop", sequence.loop}, {"events", sequence.events.size()}};
     if (!sequence.activity_name.empty()) {
       entry["activity"] = sequence.activity_name;
       entry["activity_weight"] = sequence.activity_weight;
@@ -65,7 +62,8 @@ static Json describe_body_parts(const Scene& scene) {
   Json parts = Json::array();
   for (const BodyPart& part : scene.game.body_parts) {
     Json models = Json::array();
-    for (const BodyModel& model : part.models) models.push_back(model.mesh < 0 ? "blank" : model.name);
+    for (const BodyModel& model : part.models)
+      models.push_back(model.mesh < 0 ? "blank" : model.name);
     parts.push_back({{"name", part.name}, {"models", models}});
   }
   return parts;
@@ -94,7 +92,8 @@ Json describe_scene(const Scene& scene, const std::string& file) {
   size_t roots = size_t(std::count_if(scene.bones.begin(), scene.bones.end(),
                                       [](const Bone& bone) { return bone.parent < 0; }));
   Json bones = Json::array();
-  for (const Bone& bone : scene.bones) bones.push_back({{"name", bone.name}, {"parent", bone.parent}});
+  for (const Bone& bone : scene.bones)
+    bones.push_back({{"name", bone.name}, {"parent", bone.parent}});
   return Json{{"file", file},
               {"bone_count", scene.bones.size()},
               {"root_bones", roots},
@@ -114,7 +113,9 @@ Json describe_scene(const Scene& scene, const std::string& file) {
               {"warnings", scene.warnings}};
 }
 
-static void append_line(std::string& out, const std::string& line) { out += line + "\n"; }
+static void append_line(std::string& out, const std::string& line) {
+  out += line + "\n";
+}
 
 static std::string join_names(const Json& list) {
   std::string text;
@@ -147,10 +148,12 @@ std::string format_description(const Json& d) {
       std::string line = "    " + s["name"].get<std::string>() + ": " +
                          std::to_string(s["frames"].get<int>()) + " frames at " +
                          std::to_string(s["fps"].get<float>()).substr(0, 5) + " fps";
-      if (s["blends"].get<size_t>() > 1) line += ", " + std::to_string(s["blends"].get<size_t>()) + " blends";
+      if (s["blends"].get<size_t>() > 1)
+        line += ", " + std::to_string(s["blends"].get<size_t>()) + " blends";
       if (s["loop"].get<bool>()) line += ", loop";
       if (s.contains("activity")) line += ", " + s["activity"].get<std::string>();
-      if (s["events"].get<size_t>() > 0) line += ", " + std::to_string(s["events"].get<size_t>()) + " events";
+      if (s["events"].get<size_t>() > 0)
+        line += ", " + std::to_string(s["events"].get<size_t>()) + " events";
       append_line(out, line);
     }
   } else if (!d["animations"].empty()) {
@@ -162,7 +165,8 @@ std::string format_description(const Json& d) {
   if (!d["body_parts"].empty()) {
     append_line(out, "  body parts: " + std::to_string(d["body_parts"].size()));
     for (const auto& part : d["body_parts"])
-      append_line(out, "    " + part["name"].get<std::string>() + ": " + join_names(part["models"]));
+      append_line(out,
+                  "    " + part["name"].get<std::string>() + ": " + join_names(part["models"]));
   }
   append_line(out, "  skin families: " + std::to_string(d["skin_families"].get<size_t>()) +
                        ", controllers: " + std::to_string(d["controllers"].get<size_t>()) +

@@ -2,6 +2,7 @@
 // Exit status: 0 success, 1 failure (bad input, failed conversion), 2 bad usage.
 
 #include "cli/compile_command.h"
+#include "cli/convert_command.h"
 #include "cli/info.h"
 #include "cli/load_scene.h"
 #include "core/error.h"
@@ -41,8 +42,9 @@ int main(int argc, char** argv) {
   compile->add_option("qc", compile_request.qc, "QC script")->required();
   compile->add_option("-o,--output", compile_output,
                       "Output .mdl (default: the file name of $modelname, in the current folder)");
-  compile->add_option("-a,--normal-angle", compile_request.options.normal_merge_degrees,
-                      "Normal merge angle in degrees (studiomdl -a)")
+  compile
+      ->add_option("-a,--normal-angle", compile_request.options.normal_merge_degrees,
+                   "Normal merge angle in degrees (studiomdl -a)")
       ->check(CLI::Range(0.0f, 180.0f));
   compile->add_flag("--print-hitboxes", compile_request.options.print_hitboxes,
                     "Print the generated hitboxes as $hbox lines (studiomdl -h)");
@@ -51,6 +53,27 @@ int main(int argc, char** argv) {
   compile->add_option("-t,--texture", replacements,
                       "Replace textures: NEW (all) or NEW=OLD (studiomdl -t)");
   compile->add_flag("-q,--quiet", compile_request.quiet, "Print nothing but errors");
+
+  gb::cli::ConvertRequest convert_request;
+  CLI::App* convert = app.add_subcommand(
+      "convert", "Convert a model: .mdl/.qc/.smd -> .glb/.gltf/.qc/.mdl (by extension)");
+  convert->add_option("input", convert_request.input, "Input file")->required();
+  convert->add_option("output", convert_request.output, "Output file")->required();
+  convert
+      ->add_option("--scale", convert_request.scale,
+                   "Metres per Half-Life unit for glTF output (default 0.0254: one inch)")
+      ->check(CLI::PositiveNumber);
+  convert->add_flag("--lossless", convert_request.lossless,
+                    "SMD numbers that read back bit-exact (QC output)");
+
+  std::string decompile_input, decompile_dir;
+  bool decompile_lossless = false;
+  CLI::App* decompile =
+      app.add_subcommand("decompile", "Decompile a .mdl into QC + SMD + BMP sources");
+  decompile->add_option("model", decompile_input, "GoldSrc .mdl (companions found beside it)")
+      ->required();
+  decompile->add_option("outdir", decompile_dir, "Folder for the sources")->required();
+  decompile->add_flag("--lossless", decompile_lossless, "SMD numbers that read back bit-exact");
 
   try {
     app.parse(argc, argv);
@@ -61,6 +84,15 @@ int main(int argc, char** argv) {
 
   try {
     if (*info) return run_info(info_input, info_json);
+    if (*convert) {
+      gb::cli::run_convert(convert_request);
+      return 0;
+    }
+    if (*decompile) {
+      auto qc = gb::cli::run_decompile(decompile_input, decompile_dir, decompile_lossless);
+      std::printf("wrote %s\n", qc.string().c_str());
+      return 0;
+    }
     if (*compile) {
       if (!compile_output.empty()) compile_request.output = compile_output;
       for (const std::string& r : replacements) {
@@ -68,7 +100,8 @@ int main(int argc, char** argv) {
         if (eq == std::string::npos)
           compile_request.options.texture_replacements.emplace_back(r, "");
         else
-          compile_request.options.texture_replacements.emplace_back(r.substr(0, eq), r.substr(eq + 1));
+          compile_request.options.texture_replacements.emplace_back(r.substr(0, eq),
+                                                                    r.substr(eq + 1));
       }
       gb::cli::run_compile(compile_request);
       return 0;

@@ -3,6 +3,7 @@ add_library(goldbridge_core STATIC
   error.cpp
   file_source.cpp
   files.cpp
+  linear_movement.cpp
   math.cpp
   scene.cpp
   strings.cpp

@@ -1,3 +1,3 @@
 gb_add_test(NAME test_core
-  SOURCES coordinates_test.cpp math_test.cpp files_test.cpp
+  SOURCES coordinates_test.cpp math_test.cpp files_test.cpp linear_movement_test.cpp
   LIBS goldbridge_core)

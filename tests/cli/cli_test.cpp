@@ -1,0 +1,124 @@
+// The goldbridge command as a user runs it: exit codes, text and JSON output, error lines.
+
+#include "tests/support/test_support.h"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output; // stdout and stderr together
+};
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+RunResult run_cli(const std::string& arguments) {
+  RunResult result;
+  const fs::path cli = gb::test::cli_path();
+  std::string command = quoted(cli.string()) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
+  int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+fs::path crate_qc() {
+  return gb::test::source_dir() / "fixtures" / "crate" / "crate.qc";
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+} // namespace
+
+TEST(Cli, HelpAndBadUsage) {
+  ASSERT_FALSE(gb::test::cli_path().empty()) << "GOLDBRIDGE_CLI is not set (run through ctest)";
+  RunResult help = run_cli("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("info"), std::string::npos);
+  EXPECT_NE(help.output.find("compile"), std::string::npos);
+  EXPECT_EQ(run_cli("info --help").exit_code, 0);
+  EXPECT_EQ(run_cli("").exit_code, 2);
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_cli("info").exit_code, 2);
+}
+
+TEST(Cli, InfoOnTheBundledQc) {
+  RunResult text = run_cli("info " + quoted(crate_qc().string()));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  // fixtures/make_crate.py: 2 bones, 24 triangles, one 64x32 texture, idle (2) and open (11).
+  EXPECT_NE(text.output.find("bones: 2"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("triangles: 24"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("crate.bmp 64x32"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("idle: 2 frames"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("open: 11 frames"), std::string::npos) << text.output;
+
+  RunResult json = run_cli("info --json " + quoted(crate_qc().string()));
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  auto doc = nlohmann::json::parse(json.output);
+  EXPECT_EQ(doc["bone_count"], 2);
+  EXPECT_EQ(doc["triangle_count"], 24);
+  ASSERT_EQ(doc["sequences"].size(), 2u);
+  EXPECT_EQ(doc["sequences"][0]["name"], "idle");
+  EXPECT_EQ(doc["sequences"][0]["loop"], true);
+  EXPECT_EQ(doc["sequences"][0]["activity"], "ACT_IDLE");
+  EXPECT_EQ(doc["sequences"][1]["events"], 1);
+  EXPECT_EQ(doc["textures"][0]["width"], 64);
+}
+
+TEST(Cli, InfoOnSmdAndBmp) {
+  const fs::path dir = crate_qc().parent_path();
+  auto smd = nlohmann::json::parse(
+      run_cli("info --json " + quoted((dir / "crate_open.smd").string())).output);
+  EXPECT_EQ(smd["bone_count"], 2);
+  EXPECT_EQ(smd["animations"][0]["frames"], 11);
+  auto bmp =
+      nlohmann::json::parse(run_cli("info --json " + quoted((dir / "crate.bmp").string())).output);
+  EXPECT_EQ(bmp["textures"][0]["height"], 32);
+}
+
+TEST(Cli, MalformedInputGivesOneErrorLineWithPosition) {
+  const fs::path dir = gb::test::scratch_dir("cli_malformed");
+  write_text(dir / "bad.smd",
+             "version 1\nnodes\n0 \"root\" -1\nend\nskeleton\ntime 0\n0 1 2\nend\n");
+  RunResult result = run_cli("info " + quoted((dir / "bad.smd").string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("bad.smd:7:"), std::string::npos) << result.output;
+
+  RunResult missing = run_cli("info " + quoted((dir / "absent.qc").string()));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("absent.qc"), std::string::npos) << missing.output;
+
+  RunResult unsupported = run_cli("info " + quoted((dir / "bad.xyz").string()));
+  EXPECT_EQ(unsupported.exit_code, 1);
+}
+
+TEST(Cli, FailedCompileLeavesNoOutput) {
+  const fs::path dir = gb::test::scratch_dir("cli_no_partial");
+  write_text(dir / "broken.qc", "$modelname broken.mdl\n$body body missing_mesh\n");
+  RunResult result = run_cli("compile " + quoted((dir / "broken.qc").string()) + " -o " +
+                             quoted((dir / "broken.mdl").string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("broken.qc:2"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(dir / "broken.mdl"));
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+}
