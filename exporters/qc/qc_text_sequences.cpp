@@ -26,15 +26,12 @@ std::string motion_names(uint32_t motion) {
   return text;
 }
 
+// Only axis 0: a QC `blend` always sets that one (studiomdl), so axis 1 cannot be written.
 void write_blends(const Sequence& seq, std::string& out) {
-  const bool second = seq.blend_axes[1].type != 0;
-  for (size_t axis = 0; axis < 2; ++axis) {
-    const BlendAxis& blend = seq.blend_axes[axis];
-    if (!blend.type && !(axis == 0 && second)) continue;
-    std::string type = blend.type ? motion_name(blend.type) : std::string("XR");
-    out +=
-        "  blend " + type + " " + format_float(blend.start) + " " + format_float(blend.end) + "\n";
-  }
+  const BlendAxis& blend = seq.blend_axes[0];
+  if (!blend.type) return;
+  out += "  blend " + motion_name(blend.type) + " " + format_float(blend.start) + " " +
+         format_float(blend.end) + "\n";
 }
 
 void write_nodes(const Sequence& seq, std::string& out) {

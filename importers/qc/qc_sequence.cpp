@@ -2,8 +2,7 @@
 // opens a block, then across lines until the braces balance. Leniencies: a `{` opening the next
 // line is taken as the block (studiomdl would skip it silently), keywords match whole words
 // (studiomdl's prefix match misreads SMDs called e.g. `frame_walk`), a single-line event only
-// takes its option text when that text is quoted or not a keyword, and a second `blend` fills
-// the second blend axis.
+// takes its option text when that text is quoted or not a keyword.
 #include "core/strings.h"
 #include "importers/qc/qc_names.h"
 #include "importers/qc/qc_reader_state.h"
@@ -70,11 +69,13 @@ private:
     seq_.events.push_back(std::move(e));
   }
 
+  // Every `blend` sets axis 0, as in studiomdl (the Valve-compiled corpus man.mdl, written
+  // from `blend XR .. blend YR ..`, stores only YR); the QC has no way to fill axis 1.
   void blend() {
     QcToken type = argument("a blend type");
-    if (blend_count_ >= 2) warn(state_, type, "more than two blend axes; the last one is replaced");
-    BlendAxis& axis = seq_.blend_axes[size_t(std::min(blend_count_, 1))];
-    ++blend_count_;
+    if (blend_count_++ > 0)
+      warn(state_, type, "a second blend replaces the first, as in studiomdl");
+    BlendAxis& axis = seq_.blend_axes[0];
     axis.type = motion_flag(type.text);
     if (!axis.type) warn(state_, type, "blend type '" + type.text + "' is not a motion name");
     axis.start = number("a blend start");

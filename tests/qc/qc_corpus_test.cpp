@@ -110,9 +110,11 @@ TEST(QcCorpus, ManCounts) {
   EXPECT_EQ(count_events(s), 2u);
   EXPECT_EQ(count_blends(s), 6u);
   EXPECT_EQ(s.game.sequences[2].blends.size(), 4u);
-  EXPECT_EQ(s.game.sequences[2].blend_axes[0].type, uint32_t(gb::kMotionXR));
-  EXPECT_EQ(s.game.sequences[2].blend_axes[1].type, uint32_t(gb::kMotionYR));
-  EXPECT_EQ(s.game.sequences[2].blend_axes[1].end, 30.0f);
+  // `blend XR -25 25 ... blend YR -30 30`: studiomdl keeps the last one in axis 0 (the
+  // Valve-compiled mdl/assimp-hl1/man.mdl stores blendtype {YR, 0}, start -30, end 30).
+  EXPECT_EQ(s.game.sequences[2].blend_axes[0].type, uint32_t(gb::kMotionYR));
+  EXPECT_EQ(s.game.sequences[2].blend_axes[0].start, -30.0f);
+  EXPECT_EQ(s.game.sequences[2].blend_axes[1].type, 0u);
   EXPECT_EQ(s.game.body_parts.size(), 2u);
   EXPECT_EQ(count_models(s), 4u);
   EXPECT_EQ(s.meshes.size(), 4u);
