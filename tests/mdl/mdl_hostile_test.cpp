@@ -224,6 +224,26 @@ TEST_F(MdlHostile, LengthMismatch) {
   EXPECT_NE(expect_byte_error(f, "Source version").find("version 44"), std::string::npos);
 }
 
+TEST_F(MdlHostile, TruncatedSequenceGroupFile) {
+  GB_REQUIRE_CORPUS(corpus);
+  const fs::path dir = corpus / "mdl/assimp-hl1/duplicate_sequence_groups";
+  Files base;
+  base.main = read_file(dir / "duplicate_sequence_groups.mdl");
+  for (int g = 1; g <= 9; ++g)
+    base.groups.push_back(
+        read_file(dir / ("duplicate_sequence_groups0" + std::to_string(g) + ".mdl")));
+  ASSERT_NO_THROW(parse(base));
+  for (size_t n = 76; n < base.groups[0].size(); ++n) { // 92 bytes: header + one bone's anim
+    Files f = base;
+    f.groups[0].resize(n);
+    put32(f.groups[0], 72, int32_t(n));
+    expect_byte_error(f, "group file truncated at " + std::to_string(n));
+  }
+  Files f = base;
+  f.groups[0][0] = 'X';
+  expect_byte_error(f, "group file ident");
+}
+
 // Random single-field damage: parsing either succeeds or throws gb::Error, nothing else.
 TEST_F(MdlHostile, RandomDamageNeverCrashes) {
   std::mt19937 random(12345);
