@@ -1,5 +1,5 @@
 // The top of the MDL reader: identifies each file (IDST / IDSQ, version 10, `length`), then
-// reads the parts in file order and checks what links them (mesh skin slots).
+// reads the parts (textures before geometry, so that mesh skin slots can be checked).
 #include "importers/mdl/mdl_reader.h"
 
 #include "core/error.h"
@@ -30,7 +30,6 @@ std::string guess_format(int32_t ident, int32_t version) {
   if (ident == mdl::kIdentStudio) return " (not the GoldSrc version)";
   const std::string text = ident_text(ident);
   if (text == "IDPO") return " (a Quake model)";
-  if (text == "RAPO") return " (a Quake 2 model)";
   if (text == "IDP2") return " (a Quake 2 model)";
   if (text == "MDL7" || text == "MDL5") return " (a 3D GameStudio model)";
   return "";

@@ -220,6 +220,10 @@ TEST_F(MdlHostile, LengthMismatch) {
   const std::string message = expect_byte_error(f, "ident");
   EXPECT_NE(message.find("not a GoldSrc"), std::string::npos);
   f = man;
+  std::memcpy(f.main.data(), "IDPO", 4);
+  EXPECT_NE(expect_byte_error(f, "Quake ident").find("'IDPO' version 10 (a Quake model)"),
+            std::string::npos);
+  f = man;
   put32(f.main, 4, 44);
   EXPECT_NE(expect_byte_error(f, "Source version").find("version 44"), std::string::npos);
 }
