@@ -200,5 +200,64 @@ TEST(CompileCorpus, EveryQcCompilesDeterministicallyAndReadsBack) {
   }
 }
 
+// The assimp test models were compiled by Valve's studiomdl from these very sources: the same
+// bones, textures, skin table and triangle and normal counts must come out (vertex counts may
+// differ slightly: Valve truncates positions to 0.01 before merging, we keep them).
+TEST(CompileCorpus, MatchesValveCompiledReferences) {
+  GB_REQUIRE_CORPUS(corpus);
+  DiskFileSource disk;
+  for (const char* name :
+       {"blend_additive", "chrome_sphere", "duplicate_bodyparts", "duplicate_sequences", "man",
+        "sequence_transitions", "duplicate_sequence_groups"}) {
+    SCOPED_TRACE(name);
+    const fs::path dir = corpus / "hl-sources" / (std::string("assimp_") + name) / "models" / name;
+    fs::path ref = corpus / "mdl" / "assimp-hl1" / (std::string(name) + ".mdl");
+    if (!fs::exists(ref)) ref = corpus / "mdl" / "assimp-hl1" / name / (std::string(name) + ".mdl");
+    const Scene scene = read_qc(dir / (std::string(name) + ".qc"));
+    CompileOptions options;
+    options.source_name = name;
+    const compiled::Model ours = compile_model(scene, options);
+    const compiled::Model valve = read_mdl(ref, disk);
+    // Same bones; the order is build_bone_table's business (printed when it differs).
+    std::vector<std::string> ours_names, valve_names;
+    for (const auto& b : ours.bones) ours_names.push_back(b.name);
+    for (const auto& b : valve.bones) valve_names.push_back(b.name);
+    if (ours_names != valve_names) std::printf("%s: bone order differs from Valve's\n", name);
+    std::sort(ours_names.begin(), ours_names.end());
+    std::sort(valve_names.begin(), valve_names.end());
+    EXPECT_EQ(ours_names, valve_names);
+    ASSERT_EQ(ours.textures.size(), valve.textures.size());
+    for (size_t i = 0; i < ours.textures.size(); ++i) {
+      EXPECT_TRUE(equals_ignore_case(ours.textures[i].name, valve.textures[i].name));
+      EXPECT_EQ(ours.textures[i].flags, valve.textures[i].flags);
+    }
+    EXPECT_EQ(ours.skin_families, valve.skin_families);
+    ASSERT_EQ(ours.body_parts.size(), valve.body_parts.size());
+    for (size_t p = 0; p < ours.body_parts.size(); ++p) {
+      ASSERT_EQ(ours.body_parts[p].models.size(), valve.body_parts[p].models.size());
+      for (size_t m = 0; m < ours.body_parts[p].models.size(); ++m) {
+        const compiled::SubModel& a = ours.body_parts[p].models[m];
+        const compiled::SubModel& b = valve.body_parts[p].models[m];
+        ASSERT_EQ(a.meshes.size(), b.meshes.size());
+        size_t commands_a = 0, commands_b = 0;
+        for (size_t k = 0; k < a.meshes.size(); ++k) {
+          EXPECT_EQ(a.meshes[k].triangle_count, b.meshes[k].triangle_count);
+          EXPECT_EQ(a.meshes[k].normal_count, b.meshes[k].normal_count);
+          EXPECT_EQ(a.meshes[k].skin_ref, b.meshes[k].skin_ref);
+          commands_a += a.meshes[k].commands.size();
+          commands_b += b.meshes[k].commands.size();
+        }
+        EXPECT_EQ(a.normals.size(), b.normals.size());
+        EXPECT_NEAR(double(a.vertices.size()), double(b.vertices.size()),
+                    0.02 * double(b.vertices.size()) + 1.0);
+        std::printf("%-22s %-14s vertices %4zu (Valve %4zu) normals %4zu (%4zu) commands %3zu "
+                    "(%3zu)\n",
+                    name, a.name.c_str(), a.vertices.size(), b.vertices.size(), a.normals.size(),
+                    b.normals.size(), commands_a, commands_b);
+      }
+    }
+  }
+}
+
 } // namespace
 } // namespace gb
