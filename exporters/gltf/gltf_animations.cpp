@@ -69,8 +69,9 @@ bool writable(const Scene& scene, int animation) {
   return a.bone_count == int(scene.bones.size()) && a.frame_count() > 0 && !scene.bones.empty();
 }
 
-void write_animation(Document& doc, const Scenes& scenes, size_t s, size_t k) {
-  const Sequence& sequence = scenes.source.game.sequences[s];
+// `s` is the sequence's index in the scene, -1 for a stand-in (see write_animations).
+void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequence, int s,
+                     size_t k) {
   const int index = sequence.blends[k];
   const int frames = scenes.converted.animations[size_t(index)].frame_count();
   const float fps = sequence.fps > 0.0f ? sequence.fps : 30.0f;
@@ -88,7 +89,7 @@ void write_animation(Document& doc, const Scenes& scenes, size_t s, size_t k) {
     add_channel(animation, input, add_vec3(doc, tracks.translations, 0, false), b, "translation");
     add_channel(animation, input, add_vec4(doc, tracks.rotations, 0), b, "rotation");
   }
-  animation["extras"] = sequence_extras(sequence, int(s), int(k));
+  animation["extras"] = sequence_extras(sequence, s, int(k));
   animation["extras"]["animation"] = scenes.source.animations[size_t(index)].name;
   animation["extras"]["restored_linear_movement"] = travel != glm::vec3(0.0f);
   append(doc, "animations", std::move(animation));
@@ -102,9 +103,24 @@ int write_animations(Document& doc, const Scenes& scenes) {
   for (size_t s = 0; s < sequences.size(); ++s) {
     for (size_t k = 0; k < sequences[s].blends.size(); ++k) {
       if (!writable(scenes.converted, sequences[s].blends[k])) continue;
-      write_animation(doc, scenes, s, k);
+      write_animation(doc, scenes, sequences[s], int(s), k);
       ++written;
     }
+  }
+  // Animations no sequence plays (scenes from SMDs or glTF without a QC) still go out, under
+  // their own name and rate, so that nothing is dropped.
+  std::vector<bool> played(scenes.source.animations.size(), false);
+  for (const Sequence& sequence : sequences)
+    for (int blend : sequence.blends)
+      if (blend >= 0 && size_t(blend) < played.size()) played[size_t(blend)] = true;
+  for (size_t a = 0; a < played.size(); ++a) {
+    if (played[a] || !writable(scenes.converted, int(a))) continue;
+    Sequence stand_in;
+    stand_in.name = scenes.source.animations[a].name;
+    stand_in.fps = scenes.source.animations[a].fps;
+    stand_in.blends = {int(a)};
+    write_animation(doc, scenes, stand_in, -1, 0);
+    ++written;
   }
   return written;
 }

@@ -57,7 +57,8 @@ std::vector<int> write_meshes(Document& doc, const Scenes& scenes);
 std::vector<int> write_mesh_nodes(Document& doc, const Scenes& scenes,
                                   const std::vector<int>& meshes, int skin);
 
-// One animation per sequence and blend; returns how many were written.
+// One animation per sequence and blend, then one per animation no sequence plays (extras
+// "sequence_index": -1); returns how many were written.
 int write_animations(Document& doc, const Scenes& scenes);
 
 // Everything GameData holds, in the scene's own units and axes.

@@ -219,6 +219,22 @@ TEST(GltfWriter, SameSceneGivesSameBytes) {
   }
 }
 
+TEST(GltfWriter, AnimationsNoSequencePlaysAreKept) {
+  Scene scene = gltf_test_scene();
+  scene.animations.push_back(scene.animations[0]);
+  scene.animations.back().name = "idle";
+  scene.animations.back().fps = 5.0f;
+  const std::filesystem::path out = scratch_dir("gltf_unplayed") / "x.glb";
+  write_gltf(scene, out, {});
+  tinygltf::Model model;
+  ASSERT_TRUE(load_gltf(out, model));
+  ASSERT_EQ(model.animations.size(), 2u);
+  EXPECT_EQ(model.animations[1].name, "idle");
+  EXPECT_EQ(model.animations[1].extras.Get("sequence_index").GetNumberAsInt(), -1);
+  EXPECT_NEAR(model.accessors[size_t(model.animations[1].samplers[0].input)].maxValues.at(0), 0.8,
+              1e-6);
+}
+
 TEST(GltfWriter, RefusesOtherExtensions) {
   EXPECT_THROW(write_gltf(gltf_test_scene(), scratch_dir("gltf_bad") / "x.obj", {}), Error);
 }
