@@ -40,6 +40,9 @@ TEST(QcRoundTrip, EveryCorpusQcReadsBackEqual) {
     gb::write_qc_project(original, out, options);
     const gb::Scene again = gb::read_qc(out);
     expect_same(original, again);
+    // Names with `..` (scientist, duplicate_*) must land inside the project folder.
+    for (const char* escaped : {"shared", "shared_anims", "shared_references"})
+      EXPECT_FALSE(fs::exists(out.parent_path().parent_path() / escaped)) << escaped;
   }
 }
 
