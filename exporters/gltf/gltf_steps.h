@@ -27,7 +27,7 @@ struct Scenes {
   const GltfWriteOptions& options;
 };
 
-// Rotation of `source_euler` turned into the glTF frame with the quaternion rule of
+// Rotation of `source` turned into the glTF frame with the quaternion rule of
 // coordinates.md §5 (exact, unlike going back to Euler angles near gimbal lock); translation
 // taken from the converted pose.
 NodePose node_pose(const BonePose& converted, const BonePose& source, UpAxis source_up);
