@@ -152,7 +152,7 @@ compiled::Texture make_texture(const Scene& scene, const Material& material,
 
 // §11.7: row f starts as the identity; slot k's column (the row-0 texture) gets row f's texture.
 void build_skin_families(const Scene& scene, const TextureTable& table, compiled::Model& model,
-                         const CompileOptions& options) {
+                         const CompileOptions& options, std::vector<std::string>* messages) {
   const int count = int(model.textures.size());
   const auto& groups = scene.game.texture_groups;
   auto texture_of = [&](int material) {
@@ -190,8 +190,17 @@ void build_skin_families(const Scene& scene, const TextureTable& table, compiled
                        std::to_string(group.families[0].size()) + " textures, like the first");
     std::vector<int16_t> row(static_cast<size_t>(refs));
     for (int c = 0; c < refs; ++c) row[size_t(c)] = int16_t(c);
-    for (size_t k = 0; k < family.size(); ++k)
-      row[size_t(texture_of(group.families[0][k]))] = int16_t(texture_of(family[k]));
+    for (size_t k = 0; k < family.size(); ++k) {
+      const int slot = texture_of(group.families[0][k]), tex = texture_of(family[k]);
+      row[size_t(slot)] = int16_t(tex);
+      // Texel coordinates are absolute: a replacement of another size shows misaligned.
+      const compiled::Texture &a = model.textures[size_t(slot)], &b = model.textures[size_t(tex)];
+      if (messages && (a.width != b.width || a.height != b.height))
+        messages->push_back(source_of(options) + ": skin family texture '" + b.name + "' is " +
+                            std::to_string(b.width) + "x" + std::to_string(b.height) +
+                            " but replaces '" + a.name + "' of " + std::to_string(a.width) + "x" +
+                            std::to_string(a.height) + "; make them the same size");
+    }
     model.skin_families.push_back(std::move(row));
   }
 }
@@ -214,7 +223,7 @@ TextureTable compile_textures(const Scene& scene, const CompileOptions& options,
     table.material_to_texture[m] = int(model.textures.size());
     model.textures.push_back(make_texture(scene, scene.materials[m], options, messages));
   }
-  build_skin_families(scene, table, model, options);
+  build_skin_families(scene, table, model, options, messages);
   return table;
 }
 
