@@ -2,6 +2,7 @@ add_library(goldbridge_core STATIC
   coordinates.cpp
   error.cpp
   file_source.cpp
+  hl_names.cpp
   files.cpp
   linear_movement.cpp
   math.cpp

@@ -1,4 +1,4 @@
-#include "importers/qc/qc_names.h"
+#include "core/hl_names.h"
 
 #include "core/scene.h"
 #include "core/strings.h"

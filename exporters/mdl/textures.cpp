@@ -13,8 +13,9 @@
 //    Their stored coordinates are s = 0, t = 63 like Valve's (the engine ignores them).
 //  - Size limit: Valve's width*height + 768 <= kMaxTextureBytes (640*480). studiomdl++ raises
 //    it to 1 MiB, but only Valve's limit is known to load in every engine, so it is an error.
-//  - Textures are the materials a body uses or $texturegroup names, in material order (the
-//    QC's order of first reference); unused materials are not stored.
+//  - Textures are the materials a body uses, $texturegroup names, or that carry an image (a
+//    texture the QC or the decompiled model names without a mesh using it, as Valve stores
+//    every texture it was given), in material order (the QC's order of first reference).
 #include "core/error.h"
 #include "core/files.h"
 #include "core/strings.h"
@@ -47,6 +48,8 @@ std::vector<uint8_t> materials_in_use(const Scene& scene) {
   if (!scene.game.texture_groups.empty())
     for (const auto& family : scene.game.texture_groups[0].families)
       for (int m : family) mark(m);
+  for (size_t m = 0; m < scene.materials.size(); ++m)
+    if (scene.materials[m].image >= 0) mark(int(m));
   return used;
 }
 

@@ -5,6 +5,5 @@ add_library(goldbridge_export_qc STATIC
   qc_text_sequences.cpp
   qc_writer.cpp
 )
-# The name tables (activities, motion names) are shared with the QC reader.
 target_link_libraries(goldbridge_export_qc PUBLIC goldbridge_core goldbridge_export_smd
-  goldbridge_export_bmp goldbridge_import_qc)
+  goldbridge_export_bmp)

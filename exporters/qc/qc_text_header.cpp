@@ -1,7 +1,7 @@
 // Header part of the QC: file locations, model-wide values and bone-wide settings.
 #include "exporters/qc/qc_text.h"
 
-#include "importers/qc/qc_names.h"
+#include "core/hl_names.h"
 
 #include <charconv>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // braces of their own, so that the reader resets nothing it should keep.
 #include "core/strings.h"
 #include "exporters/qc/qc_text.h"
-#include "importers/qc/qc_names.h"
+#include "core/hl_names.h"
 
 #include <set>
 

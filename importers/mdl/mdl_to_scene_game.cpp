@@ -2,6 +2,7 @@
 // degree turn about Z (coordinates.md §4); they are turned back so animations share the SMD
 // frame of the bone defaults and meshes.
 #include "core/error.h"
+#include "core/hl_names.h"
 #include "core/math.h"
 #include "formats/mdl/pose.h"
 #include "importers/mdl/mdl_to_scene_parts.h"
@@ -18,14 +19,6 @@ constexpr size_t kMaxScenePoses = size_t(16) << 20;
 
 std::string bone_name(const compiled::Model& model, int bone) {
   return bone >= 0 && size_t(bone) < model.bones.size() ? model.bones[size_t(bone)].name : "";
-}
-
-// A root bone without any animation data was absent from the sequence's SMD and got its
-// unturned default; every other root was turned by studiomdl.
-bool root_was_turned(const compiled::BoneAnimation& anim) {
-  for (const auto& channel : anim.channels)
-    if (!channel.empty()) return true;
-  return false;
 }
 
 // Engine frame -> SMD frame for a root bone: position (x, y, z) -> (y, -x, z), rz - 90 deg.
@@ -45,7 +38,10 @@ Animation blend_animation(const compiled::Model& model, size_t s, size_t b) {
   anim.bone_present.assign(model.bones.size(), 1);
   anim.poses = mdl::sequence_frames(model, int(s), int(b));
   for (size_t bone = 0; bone < model.bones.size(); ++bone) {
-    if (model.bones[bone].parent >= 0 || !root_was_turned(seq.blends[b][bone])) continue;
+    // Every root is turned back, also one without animation data (absent from its SMD, so
+    // the engine shows it at its unturned default): in the SMD frame that default is turned
+    // by -90 degrees, and recompiling turns it back to exactly the stored pose.
+    if (model.bones[bone].parent >= 0) continue;
     for (int f = 0; f < seq.frame_count; ++f)
       anim.pose(f, int(bone)) = unturn(anim.pose(f, int(bone)));
   }
@@ -60,7 +56,9 @@ Sequence scene_sequence(const compiled::Sequence& seq, std::vector<int> blends) 
   out.loop = (seq.flags & 1) != 0;
   out.motion = seq.motion_type;
   out.activity = seq.activity;
+  out.activity_name = activity_name(seq.activity); // empty outside the SDK table
   out.activity_weight = seq.activity_weight;
+  out.linear_movement = seq.linear_movement;
   for (const compiled::Event& e : seq.events)
     out.events.push_back(Event{e.frame, e.event, e.options});
   for (size_t i = 0; i < seq.pivots.size(); ++i)

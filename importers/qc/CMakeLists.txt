@@ -1,7 +1,6 @@
 add_library(goldbridge_import_qc STATIC
   qc_bodies.cpp
   qc_lexer.cpp
-  qc_names.cpp
   qc_reader.cpp
   qc_sequence.cpp
   qc_simple_commands.cpp

@@ -4,7 +4,7 @@
 // (studiomdl's prefix match misreads SMDs called e.g. `frame_walk`), a single-line event only
 // takes its option text when that text is quoted or not a keyword.
 #include "core/strings.h"
-#include "importers/qc/qc_names.h"
+#include "core/hl_names.h"
 #include "importers/qc/qc_reader_state.h"
 
 #include <set>
