@@ -25,3 +25,15 @@ if [ "${#missing[@]}" -gt 0 ]; then
   fi
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# Node.js runs the Khronos glTF-Validator (scripts/package.json pins it). Debian's nodejs and
+# npm serve when the machine has no node of its own.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if [ ! -d "$root/scripts/node_modules/gltf-validator" ]; then
+  (cd "$root/scripts" && npm ci --no-audit --no-fund --loglevel=error)
+fi
