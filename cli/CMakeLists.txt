@@ -1,13 +1,21 @@
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(goldbridge_cli_commands STATIC
+  batch_command.cpp
+  batch_inputs.cpp
+  batch_plan.cpp
+  batch_progress.cpp
+  batch_report.cpp
+  batch_run.cpp
   compile_command.cpp
   convert_command.cpp
   info.cpp
   load_scene.cpp
 )
-target_link_libraries(goldbridge_cli_commands PUBLIC goldbridge_all nlohmann_json::nlohmann_json)
+target_link_libraries(goldbridge_cli_commands PUBLIC goldbridge_all nlohmann_json::nlohmann_json
+  Threads::Threads)
 
 add_executable(goldbridge main.cpp)
 target_link_libraries(goldbridge PRIVATE goldbridge_cli_commands CLI11::CLI11)

@@ -1,6 +1,7 @@
 // The goldbridge command: convert between glTF/OBJ/FBX and the Half-Life model pipeline.
 // Exit status: 0 success, 1 failure (bad input, failed conversion), 2 bad usage.
 
+#include "cli/batch_command.h"
 #include "cli/compile_command.h"
 #include "cli/convert_command.h"
 #include "cli/info.h"
@@ -75,6 +76,27 @@ int main(int argc, char** argv) {
   decompile->add_option("outdir", decompile_dir, "Folder for the sources")->required();
   decompile->add_flag("--lossless", decompile_lossless, "SMD numbers that read back bit-exact");
 
+  gb::cli::BatchRequest batch_request;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Convert every model of a folder tree into OUT_DIR (mirrored), in parallel");
+  batch->add_option("in_dir", batch_request.in_dir, "Input folder (walked recursively)")
+      ->required();
+  batch->add_option("out_dir", batch_request.out_dir, "Output folder (same tree)")->required();
+  batch->add_option("--to", batch_request.to, "Output kind")
+      ->required()
+      ->check(CLI::IsMember({"mdl", "glb", "gltf", "qc"}));
+  batch
+      ->add_option("--scale", batch_request.scale,
+                   "Metres per Half-Life unit for glTF output (default 0.0254: one inch)")
+      ->check(CLI::PositiveNumber);
+  batch->add_flag("--lossless", batch_request.lossless,
+                  "SMD numbers that read back bit-exact (QC output)");
+  batch->add_option("-j,--jobs", batch_request.jobs, "Files converted at once (default: cores)")
+      ->check(CLI::Range(1u, 1024u));
+  batch->add_flag("-q,--quiet", batch_request.quiet, "No progress or summary; failures only");
+  batch->add_flag("--force", batch_request.force, "Redo outputs that are up to date");
+  batch->add_option("--report", batch_request.report, "Write a JSON report of every file");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +106,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*info) return run_info(info_input, info_json);
+    if (*batch) return gb::cli::run_batch(batch_request);
     if (*convert) {
       gb::cli::run_convert(convert_request);
       return 0;

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Batch throughput: `goldbridge batch` over 50+ corpus models (symlinked copies in a temporary
+# folder), at -j1 and -j2 (override with JOBS="1 2 4"), --force so that every run converts
+# everything. Prints files/s, the speed-up over -j1, peak resident memory (/usr/bin/time -v)
+# and the machine's load (other work on the machine skews the figures).
+#
+#   bench/batch/run.sh [goldbridge binary] [copies of corpus/mdl] [--to kind]
+#   GOLDBRIDGE_CORPUS=... overrides ../shared/corpus; QC=1 adds one copy of hl-sources.
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+gb="${1:-$root/build-batch/cli/goldbridge}"
+copies="${2:-3}"
+to="${3:-glb}"
+corpus="${GOLDBRIDGE_CORPUS:-$root/../shared/corpus}"
+jobs_list="${JOBS:-1 2}"
+work="$(mktemp -d /tmp/gb-batch-bench.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+
+# Copies are folder symlinks: the batch follows them, and companions stay beside their models.
+mkdir -p "$work/in"
+for i in $(seq -w 1 "$copies"); do ln -s "$corpus/mdl" "$work/in/mdl_$i"; done
+if [ "${QC:-0}" = 1 ]; then ln -s "$corpus/hl-sources" "$work/in/hl-sources"; fi
+
+echo "load before: $(uptime)"
+base=""
+for j in $jobs_list; do
+  /usr/bin/time -v -o "$work/time_$j" "$gb" batch "$work/in" "$work/out_$j" --to "$to" \
+    -j "$j" --force --quiet --report "$work/report_$j.json" || true
+  python3 - "$work/report_$j.json" "$work/time_$j" "$j" "$base" <<'PY'
+import json, re, sys
+report = json.load(open(sys.argv[1]))
+timing = open(sys.argv[2]).read()
+wall = report["seconds"]
+peak_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", timing).group(1))
+t = report["totals"]
+done = t["converted"] + t["failed"]
+rate = done / wall if wall > 0 else 0.0
+line = (f"-j{sys.argv[3]}: {done} files ({t['converted']} converted, {t['failed']} failed, "
+        f"{t['skipped']} skipped) in {wall:.2f} s = {rate:.2f} files/s, peak RSS {peak_kb / 1024:.1f} MiB")
+if sys.argv[4]:
+    line += f", speed-up {float(sys.argv[4]) / wall:.2f}x over -j1"
+print(line)
+open(sys.argv[1] + ".wall", "w").write(str(wall))
+PY
+  if [ -z "$base" ]; then base="$(cat "$work/report_$j.json.wall")"; fi
+done
+echo "load after:  $(uptime)"
+# Every -j writes the same bytes.
+first=""
+for j in $jobs_list; do
+  if [ -z "$first" ]; then first="$j"; continue; fi
+  if diff -r "$work/out_$first" "$work/out_$j" >/dev/null; then
+    echo "outputs -j$first and -j$j: identical"
+  else
+    echo "outputs -j$first and -j$j: DIFFER"
+  fi
+done

@@ -1,0 +1,26 @@
+// `goldbridge batch IN_DIR OUT_DIR --to mdl|glb|gltf|qc`: convert a whole folder tree,
+// mirrored under OUT_DIR, in parallel, incrementally (see README, "batch").
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace gb::cli {
+
+struct BatchRequest {
+  std::filesystem::path in_dir;
+  std::filesystem::path out_dir;
+  std::string to;               // "mdl", "glb", "gltf" or "qc"
+  double scale = 0.0254;        // metres per Half-Life unit, for glTF output
+  bool lossless = false;        // SMD numbers that read back bit-exact, for QC output
+  unsigned jobs = 0;            // 0 = std::thread::hardware_concurrency()
+  bool quiet = false;           // no progress and no summary; failures are still printed
+  bool force = false;           // redo up-to-date outputs
+  std::filesystem::path report; // empty = no JSON report
+};
+
+// Returns the exit status: 0 when nothing failed, 1 when a file failed (or IN_DIR is not a
+// folder), 130 when interrupted by SIGINT/SIGTERM.
+int run_batch(const BatchRequest& request);
+
+} // namespace gb::cli
