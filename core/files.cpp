@@ -15,10 +15,15 @@ namespace gb {
 namespace fs = std::filesystem;
 
 std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  // One sized read: the whole-file reads of a compile (hundreds of SMDs) are a measurable part
+  // of its time, and stream iterators copy a byte at a time.
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) fail_in_file(path.string(), "cannot open file for reading");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail_in_file(path.string(), "read error");
+  const std::streamoff size = in.tellg();
+  if (size < 0) fail_in_file(path.string(), "cannot tell the file's size");
+  std::string bytes(size_t(size), '\0');
+  in.seekg(0);
+  if (size > 0 && !in.read(bytes.data(), size)) fail_in_file(path.string(), "read error");
   return bytes;
 }
 

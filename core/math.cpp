@@ -80,11 +80,15 @@ std::vector<glm::mat4> rest_world_matrices(const std::vector<Bone>& bones) {
 }
 
 float wrap_angle(float radians) {
-  // std::remainder is exact and terminates for any finite input; non-finite stays non-finite
-  // (readers refuse NaN and Inf before they get here).
-  const double two_pi = 6.28318530717958647692;
-  double a = std::remainder(double(radians), two_pi); // in [-pi, pi]
-  if (a >= two_pi / 2) a -= two_pi;
+  // Almost every angle a file holds is already in range or one turn off: answer those without
+  // a division. std::remainder is exact and terminates for any other finite input.
+  const double pi = 3.14159265358979323846, two_pi = 2 * pi;
+  double a = radians;
+  if (a >= -pi && a < pi) return radians;
+  if (a >= pi && a < 3 * pi) return float(a - two_pi);
+  if (a < -pi && a >= -3 * pi) return float(a + two_pi);
+  a = std::remainder(a, two_pi); // in [-pi, pi]
+  if (a >= pi) a -= two_pi;
   return float(a);
 }
 
