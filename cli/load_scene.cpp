@@ -1,9 +1,11 @@
 #include "cli/load_scene.h"
 
+#include "core/coordinates.h"
 #include "core/error.h"
 #include "core/file_source.h"
 #include "core/strings.h"
 #include "importers/bmp/bmp_reader.h"
+#include "importers/gltf/gltf_reader.h"
 #include "importers/mdl/mdl_reader.h"
 #include "importers/mdl/mdl_to_scene.h"
 #include "importers/qc/qc_reader.h"
@@ -33,14 +35,22 @@ static Scene scene_of_model(const std::filesystem::path& path) {
   return scene;
 }
 
+// glTF comes in Y-up metres; everything downstream works in Half-Life units (Z up, inches).
+static Scene scene_of_gltf(const std::filesystem::path& path) {
+  Scene scene = read_gltf(path);
+  convert_coordinates(scene, CoordinateSystem{UpAxis::Z, 0.0254});
+  return scene;
+}
+
 Scene load_scene(const std::filesystem::path& path) {
   const std::string ext = extension_of(path);
   if (ext == ".smd") return read_smd(path);
   if (ext == ".qc") return read_qc(path);
   if (ext == ".bmp") return scene_of_image(path);
   if (ext == ".mdl") return scene_of_model(path);
+  if (ext == ".glb" || ext == ".gltf") return scene_of_gltf(path);
   fail_in_file(path.string(), "unsupported input type '" + ext +
-                                  "' (goldbridge reads .qc, .smd, .bmp and .mdl here)");
+                                  "' (goldbridge reads .qc, .smd, .bmp, .mdl, .glb and .gltf here)");
 }
 
 } // namespace gb::cli

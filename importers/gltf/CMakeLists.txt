@@ -1,0 +1,17 @@
+# glTF 2.0 reader (.glb, .gltf with .bin / embedded / data: URIs) into the neutral scene.
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(goldbridge_import_gltf STATIC
+  gltf_accessors.cpp
+  gltf_animations.cpp
+  gltf_game_data.cpp
+  gltf_load.cpp
+  gltf_materials.cpp
+  gltf_meshes.cpp
+  gltf_nodes.cpp
+  gltf_reader.cpp
+  gltf_skeleton.cpp
+)
+target_link_libraries(goldbridge_import_gltf PUBLIC goldbridge_core
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,0 +1,46 @@
+// glTF 2.0 reader: .glb, or .gltf with its .bin, embedded buffers and data: URIs.
+//
+// The scene comes back in glTF's own frame (coordinates {UpAxis::Y, 1 metre per unit});
+// callers wanting Half-Life units run convert_coordinates. What is read:
+//  - bones: the joints of every skin plus the nodes between two of them (parents first); a
+//    file without skins makes every node that carries a mesh, and its ancestors, a bone, so
+//    that node animations (BoxAnimated) survive. Transforms of nodes above the top bones are
+//    folded into the root bones. Scale is not representable in a BonePose and is dropped
+//    (once-per-file warning); vertices of unskinned meshes keep it (baked).
+//  - meshes: one scene Mesh per mesh node instance, baked into model space at rest
+//    (unskinned) or left in the skin's bind space (skinned: the node transform is ignored, as
+//    the specification says). Mesh::bind_pose comes from the inverse bind matrices.
+//    Vertex::weights holds every non-zero influence of all JOINTS_n/WEIGHTS_n sets,
+//    normalised; Vertex::bone is the heaviest. Unskinned meshes are bound with weight 1 to the
+//    nearest bone at or above their node.
+//  - triangles, strips and fans (points and lines are skipped with a warning); byteStride,
+//    normalised integers, KHR_mesh_quantization and sparse accessors; v flipped (v = 1 - v).
+//  - materials one per glTF material (+ one default when a primitive has none), baseColor
+//    texture decoded to Rgba8 with KHR_texture_transform baked into the UVs; MASK -> kMasked,
+//    KHR_materials_unlit -> kFullbright, BLEND -> no flag and a warning (Half-Life's additive
+//    looks nothing like alpha blending), unless goldbridge's own extras give the flags.
+//  - animations: each glTF animation sampled at `fps` from its first to its last key (LINEAR
+//    with slerp, STEP, CUBICSPLINE), every bone's local pose per frame.
+//  - extras.goldbridge written by our glTF writer: GameData restored (and its values
+//    converted into this frame), animations named and timed as they were exported.
+// Dropped with one warning each: morph targets, vertex colours. Required extensions that
+// cannot be served (Draco, BasisU, meshopt, WebP, ...) and every malformed offset, count or
+// stride throw gb::Error naming the file and the object.
+#pragma once
+
+#include "core/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gb {
+
+struct GltfReadOptions {
+  float fps = 30.0f; // sampling rate of animations without goldbridge extras
+};
+
+Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,
+                const GltfReadOptions& options = {});
+
+} // namespace gb
