@@ -26,18 +26,21 @@ echo "load before: $(uptime)"
 base=""
 for j in $jobs_list; do
   /usr/bin/time -v -o "$work/time_$j" "$gb" batch "$work/in" "$work/out_$j" --to "$to" \
-    -j "$j" --force --quiet --report "$work/report_$j.json" || true
+    -j "$j" --force --quiet --report "$work/report_$j.json" 2>/dev/null || true
   python3 - "$work/report_$j.json" "$work/time_$j" "$j" "$base" <<'PY'
 import json, re, sys
 report = json.load(open(sys.argv[1]))
 timing = open(sys.argv[2]).read()
 wall = report["seconds"]
 peak_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", timing).group(1))
+cpu = re.search(r"Percent of CPU this job got: (\d+)%", timing).group(1)
+longest = max(f["seconds"] for f in report["files"])
 t = report["totals"]
 done = t["converted"] + t["failed"]
 rate = done / wall if wall > 0 else 0.0
 line = (f"-j{sys.argv[3]}: {done} files ({t['converted']} converted, {t['failed']} failed, "
-        f"{t['skipped']} skipped) in {wall:.2f} s = {rate:.2f} files/s, peak RSS {peak_kb / 1024:.1f} MiB")
+        f"{t['skipped']} skipped) in {wall:.2f} s = {rate:.2f} files/s, peak RSS {peak_kb / 1024:.1f} MiB, "
+        f"CPU {cpu}% (longest file {longest:.2f} s)")
 if sys.argv[4]:
     line += f", speed-up {float(sys.argv[4]) / wall:.2f}x over -j1"
 print(line)

@@ -35,11 +35,10 @@ void expect_sorted_report(const nlohmann::json& report) {
 
 // Companions and sources that belong to a model must never be batch inputs.
 void expect_no_companion_inputs(const nlohmann::json& report) {
-  for (const std::string& part :
-       {"models/manT.mdl", "models/man01.mdl", "models/w_knT.mdl",
-        "models/duplicate_sequence_groups/duplicate_sequence_groups01.mdl",
-        "dsg/shared_anims/triangle_idle.smd", "cube/models/cube/cube.smd", "crate/crate_ref.smd",
-        "crate/crate.bmp"})
+  for (const char* part : {"models/manT.mdl", "models/man01.mdl", "models/w_knT.mdl",
+                           "models/duplicate_sequence_groups/duplicate_sequence_groups01.mdl",
+                           "dsg/shared_anims/triangle_idle.smd", "cube/models/cube/cube.smd",
+                           "crate/crate_ref.smd", "crate/crate.bmp"})
     EXPECT_EQ(status_of(report, part), "") << part << " was taken as an input";
 }
 
@@ -65,18 +64,18 @@ TEST(Batch, ToMdlMirrorsTheTreeAndListsFailures) {
   expect_no_companion_inputs(report);
   EXPECT_EQ(status_of(report, "models/man.mdl"), "skipped");
   EXPECT_EQ(reason_of(report, "models/man.mdl"), "already a compiled model");
-  EXPECT_EQ(status_of(report, "broken/truncated.mdl"), "failed");
-  EXPECT_NE(reason_of(report, "broken/truncated.mdl").find("truncated.mdl"), std::string::npos);
+  EXPECT_EQ(status_of(report, "broken/truncated.mdl"), "skipped"); // .mdl --to mdl
   EXPECT_EQ(status_of(report, "broken/garbage.qc"), "failed");
-  EXPECT_NE(reason_of(report, "broken/garbage.qc").find("garbage.qc:"), std::string::npos);
+  EXPECT_NE(reason_of(report, "broken/garbage.qc").find("garbage.qc:2:"), std::string::npos);
   EXPECT_EQ(status_of(report, "loose/bad.smd"), "failed");
   EXPECT_NE(reason_of(report, "loose/bad.smd").find("bad.smd:7:"), std::string::npos);
-  EXPECT_EQ(report["totals"]["failed"], 3);
+  EXPECT_EQ(report["totals"]["failed"], 2);
+  EXPECT_EQ(report["totals"]["converted"], 4);
   // OBJ has no importer yet; glTF may or may not have one by now: never a failure.
   EXPECT_EQ(status_of(report, "obj/box.obj"), "skipped");
   EXPECT_NE(status_of(report, "gltf/BoxAnimated.glb"), "failed");
 
-  EXPECT_NE(run.output.find("failed 3"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("failed 2"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("failed loose/bad.smd: "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("ok crate/crate.mdl"), std::string::npos) << run.output;
   EXPECT_TRUE(temp_files(dir / "out").empty());
@@ -99,7 +98,11 @@ TEST(Batch, ToGlbConvertsCompiledModelsWithTheirCompanions) {
   expect_no_companion_inputs(report);
   EXPECT_EQ(status_of(report, "gltf/BoxAnimated.glb"), "skipped");
   EXPECT_EQ(status_of(report, "broken/truncated.mdl"), "failed");
+  EXPECT_NE(reason_of(report, "broken/truncated.mdl").find("truncated.mdl: byte "),
+            std::string::npos)
+      << reason_of(report, "broken/truncated.mdl");
   EXPECT_EQ(status_of(report, "broken/garbage.qc"), "failed");
+  EXPECT_EQ(report["totals"]["failed"], 3);
 }
 
 TEST(Batch, ToQcGivesEachModelItsOwnFolder) {
