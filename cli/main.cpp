@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
       ->add_option("-a,--normal-angle", compile_request.options.normal_merge_degrees,
                    "Normal merge angle in degrees (studiomdl -a)")
       ->check(CLI::Range(0.0f, 180.0f));
-  compile->add_flag("--print-hitboxes", compile_request.options.print_hitboxes,
+  compile->set_help_flag("--help", "Print this help message and exit"); // -h is studiomdl's
+  compile->add_flag("-h,--print-hitboxes", compile_request.options.print_hitboxes,
                     "Print the generated hitboxes as $hbox lines (studiomdl -h)");
   compile->add_flag("-i,--ignore-parent-errors", compile_request.options.ignore_parent_errors,
                     "Go on after 'illegal parent bone replacement' (studiomdl -i)");

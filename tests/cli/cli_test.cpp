@@ -122,3 +122,21 @@ TEST(Cli, FailedCompileLeavesNoOutput) {
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
 }
+
+TEST(Cli, CompileTheBundledQcAndReadTheModelBack) {
+  const fs::path dir = gb::test::scratch_dir("cli_compile");
+  const fs::path mdl = dir / "crate.mdl";
+  RunResult compile =
+      run_cli("compile -h " + quoted(crate_qc().string()) + " -o " + quoted(mdl.string()));
+  ASSERT_EQ(compile.exit_code, 0) << compile.output;
+  // -h prints the generated hitboxes as QC lines, as studiomdl's -h does.
+  EXPECT_NE(compile.output.find("$hbox 0 \"crate_root\""), std::string::npos) << compile.output;
+  EXPECT_NE(compile.output.find("$hbox 0 \"lid\""), std::string::npos) << compile.output;
+  auto doc = nlohmann::json::parse(run_cli("info --json " + quoted(mdl.string())).output);
+  EXPECT_EQ(doc["bone_count"], 2);
+  EXPECT_EQ(doc["triangle_count"], 24);
+  ASSERT_EQ(doc["sequences"].size(), 2u);
+  EXPECT_EQ(doc["sequences"][1]["frames"], 11);
+  EXPECT_EQ(doc["sequences"][0]["activity"], "ACT_IDLE");
+  EXPECT_EQ(doc["hitboxes"], 2);
+}
