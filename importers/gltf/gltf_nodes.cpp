@@ -1,5 +1,4 @@
 // The node hierarchy: parents, a parent-first order, local and world transforms.
-#include "core/math.h"
 #include "importers/gltf/gltf_internal.h"
 
 #include <cmath>
@@ -47,6 +46,20 @@ void visit(Context& ctx, NodeTree& tree, int node, std::vector<uint8_t>& state) 
   tree.order.push_back(node);
   for (int child : ctx.model.nodes[size_t(node)].children) visit(ctx, tree, child, state);
   state[size_t(node)] = 2;
+}
+
+// Euler angles of R = Rz(c) Ry(b) Rx(a) (core/math.h's convention) that stay consistent near
+// gimbal lock: c is solved from entries given a (M. Day, "Extracting Euler angles from a
+// rotation matrix"), so noise in a is absorbed by c and the rebuilt matrix matches. Extracting
+// a and c independently (core's matrix_to_euler) turns float noise near b = +-90 degrees into
+// 1e-4 rad errors, which CesiumMan's root shows.
+glm::vec3 stable_euler(const glm::dmat3& m) {
+  // glm is column-major: m[col][row]
+  const double a = std::atan2(m[1][2], m[2][2]);
+  const double b = std::atan2(-m[0][2], std::hypot(m[1][2], m[2][2]));
+  const double sa = std::sin(a), ca = std::cos(a);
+  const double c = std::atan2(sa * m[2][0] - ca * m[1][0], ca * m[1][1] - sa * m[2][1]);
+  return glm::vec3(float(a), float(b), float(c));
 }
 
 } // namespace
@@ -105,10 +118,10 @@ BonePose pose_of_matrix(const glm::mat4& m, bool* scaled) {
     r[0] = -r[0];
   }
   // Re-orthogonalise through a quaternion so that shear or rounding leaves a proper rotation.
-  const glm::quat q = glm::normalize(glm::quat_cast(r));
+  const glm::dquat q = glm::normalize(glm::quat_cast(glm::dmat3(r)));
   BonePose pose;
   pose.position = glm::vec3(m[3]);
-  pose.rotation = gb::quat_to_euler(q);
+  pose.rotation = stable_euler(glm::mat3_cast(q));
   return pose;
 }
 

@@ -1,0 +1,15 @@
+find_package(TinyGLTF REQUIRED)
+
+set(gltf_import_libs goldbridge_import_gltf goldbridge_export_gltf TinyGLTF::TinyGLTF)
+set(gltf_import_sources
+  gltf_import_corpus_test.cpp
+  gltf_import_malformed_test.cpp
+  gltf_import_skinning_test.cpp
+  gltf_import_support.cpp
+)
+# The round trip starts from corpus MDLs.
+if(TARGET goldbridge_import_mdl)
+  list(APPEND gltf_import_sources gltf_import_round_trip_test.cpp)
+  list(APPEND gltf_import_libs goldbridge_import_mdl)
+endif()
+gb_add_test(NAME test_gltf_import SOURCES ${gltf_import_sources} LIBS ${gltf_import_libs})
