@@ -219,8 +219,6 @@ void restore_game_data(Context& ctx, const std::vector<int>& mesh_of_node,
   link_blends(ctx, animation_of_gltf, scene.game);
   link_meshes(ctx, mesh_of_node, scene.game);
   restore_animations(ctx, animation_of_gltf, metres_per_unit, scene);
-  ctx.warn("goldbridge game data restored from extras (" +
-           std::to_string(scene.game.sequences.size()) + " sequences)");
 }
 
 } // namespace gb::gltf_in

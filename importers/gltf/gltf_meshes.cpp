@@ -220,6 +220,19 @@ Placement placement(Context& ctx, const tinygltf::Node& node, int n, const Skele
   return place;
 }
 
+// The glTF mesh's name when only this node shows it (what an exporter called the mesh), the
+// node's name for instanced meshes, so that every scene mesh is told apart.
+std::string mesh_name(const Context& ctx, int n) {
+  const tinygltf::Node& node = ctx.model.nodes[size_t(n)];
+  const std::string& name = ctx.model.meshes[size_t(node.mesh)].name;
+  const auto users =
+      std::count_if(ctx.model.nodes.begin(), ctx.model.nodes.end(),
+                    [&](const tinygltf::Node& other) { return other.mesh == node.mesh; });
+  if (!name.empty() && users == 1) return name;
+  return !node.name.empty() ? node.name
+                            : "mesh" + std::to_string(node.mesh) + "_node" + std::to_string(n);
+}
+
 } // namespace
 
 void read_meshes(Context& ctx, const NodeTree& tree, const Skeleton& skeleton,
@@ -236,9 +249,7 @@ void read_meshes(Context& ctx, const NodeTree& tree, const Skeleton& skeleton,
     const Placement place = placement(ctx, node, n, skeleton, world);
     Mesh mesh;
     const tinygltf::Mesh& source = ctx.model.meshes[size_t(node.mesh)];
-    mesh.name = !node.name.empty()     ? node.name
-                : !source.name.empty() ? source.name
-                                       : "mesh" + std::to_string(node.mesh);
+    mesh.name = mesh_name(ctx, n);
     if (place.skinned) {
       auto [it, fresh] = skin_binds.try_emplace(node.skin);
       if (fresh) it->second = bind_pose_of_skin(ctx, tree, skeleton, scene.bones, node.skin);

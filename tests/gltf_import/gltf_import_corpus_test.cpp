@@ -158,13 +158,14 @@ TEST(GltfImportCorpus, TextureCoordinatesFlipped) {
   EXPECT_EQ(scene.materials.size(), 5u);
   EXPECT_EQ(scene.images.size(), 1u);
   const tinygltf::Model model = load_with_tinygltf(file);
-  // Scene mesh k is the k-th mesh node in depth-first order; compare mesh by node.
+  // Scene mesh k is the k-th mesh node in depth-first order: here every node is a root.
   size_t checked = 0;
+  std::vector<int> mesh_nodes;
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    if (model.nodes[n].mesh >= 0) mesh_nodes.push_back(int(n));
+  ASSERT_EQ(mesh_nodes.size(), scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const auto found = std::find_if(model.nodes.begin(), model.nodes.end(), [&](const auto& n) {
-      return n.mesh >= 0 && n.name == scene.meshes[m].name;
-    });
-    ASSERT_NE(found, model.nodes.end());
+    const auto found = model.nodes.begin() + mesh_nodes[m];
     const auto& p = model.meshes.at(size_t(found->mesh)).primitives.at(0);
     if (!p.attributes.count("TEXCOORD_0")) continue; // the back plane is untextured
     const std::vector<float> uv = float_accessor(model, p.attributes.at("TEXCOORD_0"));

@@ -28,7 +28,20 @@ void expect_same_model(const Scene& source, const Scene& back) {
   EXPECT_EQ(triangle_count(back), triangle_count(source));
   EXPECT_EQ(back.materials.size(), source.materials.size());
   EXPECT_EQ(back.game.sequences.size(), source.game.sequences.size());
-  EXPECT_EQ(back.game.body_parts.size(), source.game.body_parts.size());
+  ASSERT_EQ(back.game.body_parts.size(), source.game.body_parts.size());
+  for (size_t p = 0; p < source.game.body_parts.size(); ++p) {
+    const auto& a = source.game.body_parts[p].models;
+    const auto& b = back.game.body_parts[p].models;
+    ASSERT_EQ(b.size(), a.size());
+    for (size_t m = 0; m < a.size(); ++m) {
+      EXPECT_EQ(b[m].name, a[m].name);
+      // Same mesh, by name (the reader numbers meshes by node).
+      ASSERT_EQ(b[m].mesh < 0, a[m].mesh < 0);
+      if (a[m].mesh >= 0) {
+        EXPECT_EQ(back.meshes.at(size_t(b[m].mesh)).name, source.meshes.at(size_t(a[m].mesh)).name);
+      }
+    }
+  }
   EXPECT_EQ(back.game.attachments.size(), source.game.attachments.size());
   EXPECT_LT(glm::length(back.game.eye_position - source.game.eye_position), 1e-3f);
   for (size_t s = 0; s < source.game.sequences.size(); ++s)
