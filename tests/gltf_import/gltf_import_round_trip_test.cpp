@@ -2,6 +2,7 @@
 // with the same bones, animations, triangles and game data.
 #include "core/coordinates.h"
 #include "core/file_source.h"
+#include "core/math.h"
 #include "exporters/gltf/gltf_writer.h"
 #include "importers/gltf/gltf_reader.h"
 #include "importers/mdl/mdl_reader.h"
@@ -96,6 +97,50 @@ TEST(GltfImportRoundTrip, ManGeometryInPlace) {
         }
     EXPECT_EQ(matched, source.meshes[m].triangles.size()) << "mesh " << m;
   }
+}
+
+// Effective model-space bone matrices of a frame (absent bones at their default pose).
+std::vector<glm::mat4> frame_worlds(const Scene& scene, const Animation& a, int frame) {
+  std::vector<BonePose> poses;
+  for (size_t b = 0; b < scene.bones.size(); ++b) {
+    const bool present = a.bone_present.empty() || a.bone_present[b];
+    poses.push_back(present ? a.pose(frame, int(b)) : scene.bones[b].rest);
+  }
+  return world_matrices(scene.bones, poses);
+}
+
+// A Half-Life model-space matrix in glTF's frame: B M B^-1, translation in metres.
+glm::mat4 to_gltf_frame(const glm::mat4& m, float metres_per_unit) {
+  const glm::mat3 b = basis_change(UpAxis::Z, UpAxis::Y);
+  glm::mat4 out(b * glm::mat3(m) * glm::transpose(b));
+  out[3] = glm::vec4(b * glm::vec3(m[3]) * metres_per_unit, 1.0f);
+  return out;
+}
+
+// Every frame of every animation poses the skeleton as before (the linear movement the writer
+// restored into the walk is taken out again). Compared in glTF's frame (the source's matrices
+// turned), so that only the reader is measured: convert_coordinates' Euler extraction is not
+// exact at gimbal lock (man's bones sit at exactly 90 degrees).
+TEST(GltfImportRoundTrip, ManAnimationsPoseAsBefore) {
+  GB_REQUIRE_CORPUS(corpus);
+  const Scene source = mdl_to_scene(read_mdl(corpus / "mdl/assimp-hl1/man.mdl", DiskFileSource()));
+  const auto out = scratch_dir("gltf_import_man_poses") / "man.glb";
+  write_gltf(source, out, GltfWriteOptions{});
+  const Scene back = read_gltf(out, nullptr);
+  ASSERT_EQ(back.animations.size(), source.animations.size());
+  float worst = 0.0f;
+  for (size_t a = 0; a < source.animations.size(); ++a) {
+    ASSERT_EQ(back.animations[a].frame_count(), source.animations[a].frame_count());
+    for (int f = 0; f < source.animations[a].frame_count(); ++f) {
+      const auto want = frame_worlds(source, source.animations[a], f);
+      const auto got = frame_worlds(back, back.animations[a], f);
+      for (size_t b = 0; b < want.size(); ++b) {
+        const glm::mat4 w = to_gltf_frame(want[b], 0.0254f);
+        for (int c = 0; c < 4; ++c) worst = std::max(worst, glm::length(w[c] - got[b][c]));
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-4f); // metres (and rotation matrix entries)
 }
 
 } // namespace
