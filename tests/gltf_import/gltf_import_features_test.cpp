@@ -88,7 +88,7 @@ TEST(GltfImportFeatures, Base64HelperIsRight) {
   EXPECT_EQ(base64("Man"), "TWFu");
 }
 
-class Features : public ::testing::Test {
+class GltfImportFeaturesFile : public ::testing::Test {
 protected:
   void SetUp() override {
     const auto file =
@@ -99,7 +99,7 @@ protected:
   std::vector<std::string> warnings;
 };
 
-TEST_F(Features, StripsAndFansTriangulatedCounterClockwise) {
+TEST_F(GltfImportFeaturesFile, StripsAndFansTriangulatedCounterClockwise) {
   ASSERT_EQ(scene.meshes.size(), 3u);
   ASSERT_EQ(scene.meshes[0].triangles.size(), 2u); // strip 0 1 2 3
   ASSERT_EQ(scene.meshes[1].triangles.size(), 2u); // fan 0 1 2 3
@@ -115,7 +115,7 @@ TEST_F(Features, StripsAndFansTriangulatedCounterClockwise) {
   }
 }
 
-TEST_F(Features, QuantisedAndInterleavedAttributes) {
+TEST_F(GltfImportFeaturesFile, QuantisedAndInterleavedAttributes) {
   // Fan: SHORT positions 0..2 plus the node's translation (5, 0, 0) baked in.
   const Triangle& t = scene.meshes[1].triangles[0]; // corners 1 2 0
   EXPECT_EQ(t.corners[0].position, glm::vec3(5.0f, 2.0f, 0.0f));
@@ -127,14 +127,14 @@ TEST_F(Features, QuantisedAndInterleavedAttributes) {
   EXPECT_EQ(scene.meshes[0].triangles[0].corners[1].position, glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-TEST_F(Features, TextureTransformBaked) {
+TEST_F(GltfImportFeaturesFile, TextureTransformBaked) {
   // Vertex 2 has glTF uv (1, 0): scale 2 then offset 0.5 -> (2.5, 0); scene v = 1 - 0.
   const Vertex& v = scene.meshes[0].triangles[0].corners[2];
   EXPECT_FLOAT_EQ(v.uv.x, 2.5f);
   EXPECT_FLOAT_EQ(v.uv.y, 1.0f);
 }
 
-TEST_F(Features, StepAndCubicSplineSampling) {
+TEST_F(GltfImportFeaturesFile, StepAndCubicSplineSampling) {
   ASSERT_EQ(scene.animations.size(), 1u);
   const Animation& a = scene.animations[0];
   EXPECT_EQ(a.name, "moves");
