@@ -70,10 +70,14 @@ TEST(Batch, ToMdlMirrorsTheTreeAndListsFailures) {
   EXPECT_EQ(status_of(report, "loose/bad.smd"), "failed");
   EXPECT_NE(reason_of(report, "loose/bad.smd").find("bad.smd:7:"), std::string::npos);
   EXPECT_EQ(report["totals"]["failed"], 2);
-  EXPECT_EQ(report["totals"]["converted"], 4);
+  // glTF inputs convert once the glTF importer exists, else they are skipped.
+  const int gltf_converted = int(status_of(report, "gltf/BoxAnimated.glb") == "converted") +
+                             int(status_of(report, "gltf/SimpleSkin.gltf") == "converted");
+  EXPECT_EQ(report["totals"]["converted"], 4 + gltf_converted);
   // OBJ has no importer yet; glTF may or may not have one by now: never a failure.
   EXPECT_EQ(status_of(report, "obj/box.obj"), "skipped");
   EXPECT_NE(status_of(report, "gltf/BoxAnimated.glb"), "failed");
+  EXPECT_NE(status_of(report, "gltf/SimpleSkin.gltf"), "failed");
 
   EXPECT_NE(run.output.find("failed 2"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("failed loose/bad.smd: "), std::string::npos) << run.output;
@@ -97,6 +101,9 @@ TEST(Batch, ToGlbConvertsCompiledModelsWithTheirCompanions) {
   nlohmann::json report = read_json(dir / "r.json");
   expect_no_companion_inputs(report);
   EXPECT_EQ(status_of(report, "gltf/BoxAnimated.glb"), "skipped");
+  if (status_of(report, "gltf/SimpleSkin.gltf") == "converted") {
+    EXPECT_TRUE(is_complete_glb(dir / "out/gltf/SimpleSkin.glb"));
+  }
   EXPECT_EQ(status_of(report, "broken/truncated.mdl"), "failed");
   EXPECT_NE(reason_of(report, "broken/truncated.mdl").find("truncated.mdl: byte "),
             std::string::npos)

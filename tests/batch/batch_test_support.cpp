@@ -87,6 +87,7 @@ void make_mixed_input(const fs::path& in, const fs::path& corpus, bool broken) {
   for (const char* name : {"w_kn.mdl", "w_knT.mdl"}) link(mdl / "ns" / name, in / "models" / name);
   link(mdl / "assimp-hl1/duplicate_sequence_groups", in / "models/duplicate_sequence_groups");
   link(corpus / "gltf/BoxAnimated/glTF-Binary/BoxAnimated.glb", in / "gltf/BoxAnimated.glb");
+  link(corpus / "gltf/SimpleSkin/SimpleSkin.gltf", in / "gltf/SimpleSkin.gltf");
   link(corpus / "obj/box/box.obj", in / "obj/box.obj");
   if (!broken) return;
   write_text(in / "broken/truncated.mdl",

@@ -25,8 +25,8 @@ RunResult run_interrupted(const std::filesystem::path& in, const std::filesystem
                           const std::string& options, double seconds);
 
 // QC projects (cube, man, duplicate_sequence_groups with its sibling shared_* folders),
-// fixtures/crate, compiled models with T.mdl / NN.mdl companions, a .glb, an .obj, and with
-// `broken`: broken/truncated.mdl, broken/garbage.qc, loose/bad.smd (bad line 7).
+// fixtures/crate, compiled models with T.mdl / NN.mdl companions, a .glb, a .gltf, an .obj;
+// with `broken`: broken/truncated.mdl, broken/garbage.qc, loose/bad.smd (bad line 7).
 void make_mixed_input(const std::filesystem::path& in, const std::filesystem::path& corpus,
                       bool broken);
 // `copies` folders copy_NN/ of symlinks to a few sizeable corpus models.
