@@ -1,6 +1,7 @@
 #include "cli/batch_plan.h"
 
 #include "cli/batch_inputs.h"
+#include "core/error.h"
 #include "core/strings.h"
 
 #include <algorithm>
@@ -64,6 +65,8 @@ std::vector<TreeFile> list_tree(const fs::path& root, const fs::path& exclude) {
     file.mtime = fs::last_write_time(it->path(), entry_ec);
     files.push_back(std::move(file));
   }
+  // A walk that stopped early (unreadable folder, symlink loop) would silently drop inputs.
+  if (ec) fail_in_file(root.string(), "cannot walk the folder: " + ec.message());
   std::sort(files.begin(), files.end(),
             [](const TreeFile& a, const TreeFile& b) { return a.path < b.path; });
   return files;

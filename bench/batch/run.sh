@@ -2,7 +2,8 @@
 # Batch throughput: `goldbridge batch` over 50+ corpus models (symlinked copies in a temporary
 # folder), at -j1 and -j2 (override with JOBS="1 2 4"), --force so that every run converts
 # everything. Prints files/s, the speed-up over -j1, peak resident memory (/usr/bin/time -v)
-# and the machine's load (other work on the machine skews the figures).
+# and the machine's load, plus a control (two -j1 processes at once) that shows how many cores
+# were really free: other work on the machine skews the figures.
 #
 #   bench/batch/run.sh [goldbridge binary] [copies of corpus/mdl] [--to kind]
 #   GOLDBRIDGE_CORPUS=... overrides ../shared/corpus; QC=1 adds one copy of hl-sources.
@@ -48,6 +49,16 @@ open(sys.argv[1] + ".wall", "w").write(str(wall))
 PY
   if [ -z "$base" ]; then base="$(cat "$work/report_$j.json.wall")"; fi
 done
+# Control: two independent -j1 processes at once. Their wall time over one -j1 run says how
+# many cores the machine really had free (about 1.0 with two idle cores, 2.0 with one).
+start=$(date +%s.%N)
+"$gb" batch "$work/in" "$work/control_a" --to "$to" -j1 --quiet >/dev/null 2>&1 &
+"$gb" batch "$work/in" "$work/control_b" --to "$to" -j1 --quiet >/dev/null 2>&1 || true
+wait || true
+end=$(date +%s.%N)
+python3 -c "import sys; t = float(sys.argv[2]) - float(sys.argv[1]); \
+print(f'control: two -j1 processes at once took {t:.2f} s = {t / float(sys.argv[3]):.2f}x one -j1 run')" \
+  "$start" "$end" "$base"
 echo "load after:  $(uptime)"
 # Every -j writes the same bytes.
 first=""
