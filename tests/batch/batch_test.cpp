@@ -215,3 +215,18 @@ TEST(Batch, BadUsage) {
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("absent"), std::string::npos) << missing.output;
 }
+
+TEST(Batch, OutputFolderInsideTheInputIsNotAnInput) {
+  GB_REQUIRE_CORPUS(corpus);
+  const fs::path dir = gb::test::scratch_dir("batch_out_inside");
+  make_mixed_input(dir / "in", corpus, false);
+  RunResult first = run_batch(dir / "in", dir / "in/out", "--to qc -j2");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  RunResult second =
+      run_batch(dir / "in", dir / "in/out", "--to qc -j2 --report " + quoted(dir / "r.json"));
+  EXPECT_EQ(second.exit_code, 0) << second.output;
+  nlohmann::json report = read_json(dir / "r.json");
+  for (const auto& file : report["files"])
+    EXPECT_NE(file["input"].get<std::string>().rfind("out/", 0), 0u) << file["input"];
+  EXPECT_EQ(report["totals"]["converted"], 0) << second.output;
+}
