@@ -3,6 +3,7 @@ find_package(TinyGLTF REQUIRED)
 set(gltf_import_libs goldbridge_import_gltf goldbridge_export_gltf TinyGLTF::TinyGLTF)
 set(gltf_import_sources
   gltf_import_corpus_test.cpp
+  gltf_import_damaged_test.cpp
   gltf_import_features_test.cpp
   gltf_import_malformed_test.cpp
   gltf_import_skinning_test.cpp
