@@ -153,18 +153,22 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& wha
   data.components = tinygltf::GetNumComponentsInType(uint32_t(a.type));
   if (data.components <= 0) ctx.fail(name + ": unknown type " + std::to_string(a.type));
   component_size(ctx, a.componentType, name);
-  // 2^28 elements is far beyond any model and keeps a hostile count from exhausting memory.
-  if (a.count > (size_t(1) << 28))
+  // 2^24 values without data behind them (zeros plus sparse values) is far beyond any model
+  // and keeps a hostile count from exhausting memory; with a buffer view, the buffer bounds
+  // the count before anything is allocated.
+  if (a.count > (size_t(1) << 28) ||
+      (a.bufferView < 0 && a.count * size_t(data.components) > (size_t(1) << 24)))
     ctx.fail(name + ": count " + std::to_string(a.count) + " too large");
   data.count = a.count;
-  data.values.assign(a.count * size_t(data.components), 0.0);
-  // Without a buffer view the accessor is all zeros (plus its sparse values).
   if (a.bufferView >= 0) {
     if (size_t(a.bufferView) >= ctx.model.bufferViews.size())
       view_bytes(ctx, a.bufferView, 0, 0, name); // fails with the message
-    Layout layout = layout_of(ctx, a, name);
+    const Layout layout = layout_of(ctx, a, name);
+    data.values.assign(a.count * size_t(data.components), 0.0);
     read_elements(layout, a.count, data.components, a.componentType, a.normalized,
                   data.values.data());
+  } else {
+    data.values.assign(a.count * size_t(data.components), 0.0);
   }
   if (a.sparse.isSparse) apply_sparse(ctx, a, name, data);
   return data;
