@@ -5,6 +5,7 @@
 #include "exporters/mdl/mdl_compiler.h"
 #include "importers/mdl/mdl_reader.h"
 #include "importers/qc/qc_reader.h"
+#include "tests/pose/model_vs_model.h"
 #include "tests/pose/model_vs_source.h"
 #include "tests/support/test_support.h"
 
@@ -102,5 +103,25 @@ TEST(PoseAgainstSources, IndependentCompilesPoseLikeTheSameSmdInputs) {
     gb::Scene scene = gb::read_qc(corpus / pair.qc);
     gb::compiled::Model model = gb::read_mdl(corpus / pair.mdl, disk);
     expect_pose_matches(model, scene, pair.mdl);
+  }
+}
+
+// Our compile and studiomdl++'s of the same sources, posed frame by frame against each other.
+TEST(PoseAgainstSources, OurCompilesPoseLikeStudiomdlPlusPlus) {
+  GB_REQUIRE_CORPUS(corpus);
+  const fs::path scratch = gb::test::scratch_dir("pose_vs_smdpp");
+  gb::DiskFileSource disk;
+  for (const IndependentCompile& pair : kIndependent) {
+    if (std::string(pair.mdl).rfind("reference-mdl/", 0) != 0) continue;
+    SCOPED_TRACE(pair.mdl);
+    gb::Scene scene = gb::read_qc(corpus / pair.qc);
+    const fs::path output = scratch / fs::path(pair.mdl).filename();
+    gb::write_model_files(gb::serialize_model(gb::compile_model(scene, {})), output);
+    gb::test::PoseComparison result =
+        gb::test::compare_models(gb::read_mdl(corpus / pair.mdl, disk), gb::read_mdl(output, disk));
+    for (const std::string& problem : result.problems) ADD_FAILURE() << problem;
+    EXPECT_LE(result.max_error, kTolerance) << "max vertex error " << result.max_error;
+    std::printf("ours vs %s: %zu vertices x %zu frames, max error %.5f units\n", pair.mdl,
+                result.vertices, result.frames, result.max_error);
   }
 }
