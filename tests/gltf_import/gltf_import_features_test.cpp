@@ -148,5 +148,61 @@ TEST_F(GltfImportFeaturesFile, StepAndCubicSplineSampling) {
   EXPECT_EQ(a.bone_present, (std::vector<uint8_t>{1, 1, 0}));
 }
 
+// A two-joint skin with identity inverse bind matrices (bind worlds at the origin; tinygltf
+// 2.7 insists on the property although the specification makes it optional), a
+// skinned triangle weighted 0.25 / 0.75, and an unskinned prop under the second joint.
+std::string skinned_gltf() {
+  std::string b;
+  put<float>(b, {0, 0, 0, 1, 0, 0, 0, 1, 0});                      // 0: positions
+  put<uint8_t>(b, {0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0});           // 36: joints
+  for (int v = 0; v < 3; ++v) put<float>(b, {0.25f, 0.75f, 0, 0}); // 48: weights
+  for (int j = 0; j < 2; ++j) put<float>(b, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}); // 96
+  return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0,3]}],
+"nodes":[{"name":"root","translation":[0,1,0],"children":[1]},
+ {"name":"arm","translation":[1,0,0],"children":[2]},
+ {"name":"prop","mesh":1,"translation":[0,0,1]},
+ {"name":"body","mesh":0,"skin":0,"translation":[9,9,9]}],
+"skins":[{"joints":[0,1],"inverseBindMatrices":3}],
+"meshes":[{"name":"body","primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2}}]},
+ {"name":"prop","primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+ {"bufferView":1,"componentType":5121,"count":3,"type":"VEC4"},
+ {"bufferView":2,"componentType":5126,"count":3,"type":"VEC4"},
+ {"bufferView":3,"componentType":5126,"count":2,"type":"MAT4"}],
+"bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12},
+ {"buffer":0,"byteOffset":48,"byteLength":48},{"buffer":0,"byteOffset":96,"byteLength":128}],
+"buffers":[{"byteLength":224,"uri":"data:application/octet-stream;base64,)" +
+         base64(b) + R"("}]})";
+}
+
+TEST(GltfImportFeatures, SkinWeightsAndRigidPropUnderJoint) {
+  const auto file = write_text(scratch_dir("gltf_import_skinned") / "skinned.gltf", skinned_gltf());
+  const Scene scene = read_gltf(file, nullptr);
+  ASSERT_EQ(scene.bones.size(), 2u); // the joints; the prop rides on "arm"
+  EXPECT_EQ(scene.bones[0].name, "root");
+  EXPECT_EQ(scene.bones[1].parent, 0);
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  // Skinned: the node's own transform (9, 9, 9) is ignored, the bind pose is the IBMs'.
+  const Mesh& body = scene.meshes[1]; // meshes follow the depth-first node order
+  EXPECT_EQ(body.name, "body");
+  EXPECT_EQ(body.bind_pose[0].position, glm::vec3(0.0f));
+  EXPECT_EQ(body.bind_pose[1].position, glm::vec3(0.0f));
+  const Vertex& v = body.triangles.at(0).corners[1];
+  EXPECT_EQ(v.position, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(v.bone, 1);
+  ASSERT_EQ(v.weights.size(), 2u);
+  EXPECT_EQ(v.weights[0].bone, 1);
+  EXPECT_FLOAT_EQ(v.weights[0].weight, 0.75f);
+  EXPECT_FLOAT_EQ(v.weights[1].weight, 0.25f);
+  // Rigid: baked at rest (root + arm + prop translations) and bound to "arm" with weight 1.
+  const Mesh& prop = scene.meshes[0];
+  EXPECT_EQ(prop.bind_pose[1], scene.bones[1].rest);
+  const Vertex& p = prop.triangles.at(0).corners[0];
+  EXPECT_EQ(p.position, glm::vec3(1.0f, 1.0f, 1.0f));
+  EXPECT_EQ(p.bone, 1);
+  ASSERT_EQ(p.weights.size(), 1u);
+  EXPECT_EQ(p.weights[0].weight, 1.0f);
+}
+
 } // namespace
 } // namespace gb::test
