@@ -19,7 +19,10 @@ void restore_linear_movement(Scene& scene) {
   std::vector<bool> done(scene.animations.size(), false);
   for (const Sequence& sequence : scene.game.sequences) {
     if (!(sequence.motion & (kMotionLX | kMotionLY | kMotionLZ))) continue;
-    const glm::vec3 engine = sequence.linear_movement;
+    glm::vec3 engine = sequence.linear_movement; // only the flagged axes were extracted
+    if (!(sequence.motion & kMotionLX)) engine.x = 0.0f;
+    if (!(sequence.motion & kMotionLY)) engine.y = 0.0f;
+    if (!(sequence.motion & kMotionLZ)) engine.z = 0.0f;
     const glm::vec3 smd(engine.y, -engine.x, engine.z);
     for (int index : sequence.blends) {
       if (index < 0 || size_t(index) >= scene.animations.size() || done[size_t(index)]) continue;
