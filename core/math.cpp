@@ -35,19 +35,19 @@ glm::quat euler_to_quat(const glm::vec3& e) {
 }
 
 glm::vec3 matrix_to_euler(const glm::mat3& m) {
-  const double m20 = m[0][2], m21 = m[1][2], m22 = m[2][2];
-  const double m10 = m[0][1], m00 = m[0][0], m01 = m[1][0], m11 = m[1][1];
+  // glm is column-major: m[col][row].
+  const double m00 = m[0][0], m10 = m[0][1], m20 = m[0][2];
+  const double m01 = m[1][0], m11 = m[1][1], m21 = m[1][2];
+  const double m02 = m[2][0], m12 = m[2][1], m22 = m[2][2];
   // cos(b) from the first column keeps full precision near b = +-90 degrees, where asin does not.
   const double cb = std::hypot(m00, m10);
   const double b = std::atan2(-m20, cb);
-  double a, c;
-  if (cb > 1e-7) {
-    a = std::atan2(m21, m22);
-    c = std::atan2(m10, m00);
-  } else { // gimbal lock: only a - c (or a + c) is defined; put it all in a
-    c = 0.0;
-    a = std::atan2(-m20 * m01, m11);
-  }
+  // Near gimbal lock a is ill-defined (its sine and cosine are both tiny and noisy), so take
+  // it as 0 there; c is then solved from a, which reproduces the matrix whatever a is:
+  // ca*m11 - sa*m12 = cos(c) and sa*m02 - ca*m01 = sin(c) for R = Rz(c) Ry(b) Rx(a).
+  const double a = cb > 1e-6 ? std::atan2(m21, m22) : 0.0;
+  const double sa = std::sin(a), ca = std::cos(a);
+  const double c = std::atan2(sa * m02 - ca * m01, ca * m11 - sa * m12);
   return glm::vec3(float(a), float(b), float(c));
 }
 
