@@ -66,7 +66,7 @@ bool has_standard_header(const std::string& b) {
 TEST(BmpCorpus, EveryCorpusBmpLoads) {
   GB_REQUIRE_CORPUS(corpus);
   std::vector<fs::path> files = corpus_bmps(corpus);
-  EXPECT_EQ(files.size(), 108u); // find /work/shared/corpus -iname '*.bmp' | wc -l
+  EXPECT_EQ(files.size(), 108u); // find ../shared/corpus -iname '*.bmp' | wc -l
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     gb::Image image = gb::read_bmp(file);

@@ -69,7 +69,7 @@ std::string write_back(const Scene& scene, const SmdWriteOptions& options) {
 TEST(SmdCorpus, EveryCorpusSmdParses) {
   GB_REQUIRE_CORPUS(corpus);
   const std::vector<fs::path> files = corpus_smds(corpus);
-  // find /work/shared/corpus -iname '*.smd' | wc -l
+  // find ../shared/corpus -iname '*.smd' | wc -l
   EXPECT_EQ(files.size(), 249u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
