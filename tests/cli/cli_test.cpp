@@ -140,3 +140,37 @@ TEST(Cli, CompileTheBundledQcAndReadTheModelBack) {
   EXPECT_EQ(doc["sequences"][0]["activity"], "ACT_IDLE");
   EXPECT_EQ(doc["hitboxes"], 2);
 }
+
+TEST(Cli, ConvertToGlbAndDecompileTheCompiledCrate) {
+  const fs::path dir = gb::test::scratch_dir("cli_convert");
+  const fs::path mdl = dir / "crate.mdl";
+  ASSERT_EQ(run_cli("compile -q " + quoted(crate_qc().string()) + " -o " + quoted(mdl.string()))
+                .exit_code,
+            0);
+
+  RunResult glb =
+      run_cli("convert " + quoted(mdl.string()) + " " + quoted((dir / "crate.glb").string()));
+  ASSERT_EQ(glb.exit_code, 0) << glb.output;
+  auto doc =
+      nlohmann::json::parse(run_cli("info --json " + quoted((dir / "crate.glb").string())).output);
+  EXPECT_EQ(doc["bone_count"], 2);
+  EXPECT_EQ(doc["triangle_count"], 24);
+  ASSERT_EQ(doc["sequences"].size(), 2u);
+  EXPECT_EQ(doc["sequences"][1]["name"], "open");
+  EXPECT_EQ(doc["textures"][0]["width"], 64);
+
+  RunResult decompiled =
+      run_cli("decompile " + quoted(mdl.string()) + " " + quoted((dir / "src").string()));
+  ASSERT_EQ(decompiled.exit_code, 0) << decompiled.output;
+  for (const char* file : {"crate.qc", "crate.bmp", "crate_ref.smd", "idle.smd", "open.smd"})
+    EXPECT_TRUE(fs::exists(dir / "src" / file)) << file;
+  EXPECT_EQ(run_cli("compile -q " + quoted((dir / "src" / "crate.qc").string()) + " -o " +
+                    quoted((dir / "again.mdl").string()))
+                .exit_code,
+            0);
+
+  RunResult bad =
+      run_cli("convert " + quoted(mdl.string()) + " " + quoted((dir / "x.obj").string()));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("x.obj"), std::string::npos) << bad.output;
+}
