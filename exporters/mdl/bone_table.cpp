@@ -212,4 +212,14 @@ BoneTable build_bone_table(const Scene& scene, const CompileOptions& options,
   return table;
 }
 
+int require_compiled_bone(const Scene& scene, const BoneTable& table, const CompileOptions& options,
+                          const std::string& bone, const std::string& what) {
+  const int index = find_compiled_bone(scene, table, bone);
+  if (index < 0)
+    fail_in_file(options.source_name, what + " names bone \"" + bone +
+                                          "\", which the model does not have: check the name "
+                                          "against the reference SMD's nodes");
+  return index;
+}
+
 } // namespace gb::compile

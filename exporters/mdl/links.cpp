@@ -38,16 +38,6 @@ bool wraps_around(float start, float end) {
   return int(start + 360.0f) % 360 == int(end + 360.0f) % 360;
 }
 
-int linked_bone(const Scene& scene, const BoneTable& table, const CompileOptions& options,
-                const std::string& bone, const std::string& what) {
-  const int index = find_compiled_bone(scene, table, bone);
-  if (index < 0)
-    fail_in_file(options.source_name, what + " names bone \"" + bone +
-                                          "\", which the model does not have: check the name "
-                                          "against the reference SMD's nodes");
-  return index;
-}
-
 void check_controller(const Controller& controller, const CompileOptions& options) {
   if (controller.channel < 0 || controller.channel > kMouthChannel)
     fail_in_file(options.source_name, "controller on bone \"" + controller.bone +
@@ -74,7 +64,7 @@ void compile_controllers(const Scene& scene, const BoneTable& table, const Compi
                                             "\" has a type other than X Y Z XR YR ZR: "
                                             "the engine cannot drive it");
     compiled::Controller out;
-    out.bone = linked_bone(scene, table, options, controller.bone, what);
+    out.bone = require_compiled_bone(scene, table, options, controller.bone, what);
     out.type = controller.type;
     if (slot >= 3 && wraps_around(controller.start, controller.end)) out.type |= kMotionRLoop;
     out.start = controller.start;
@@ -97,8 +87,8 @@ void compile_attachments(const Scene& scene, const BoneTable& table, const Compi
     const Attachment& attachment = scene.game.attachments[i];
     compiled::Attachment out;
     out.name = attachment.name;
-    out.bone =
-        linked_bone(scene, table, options, attachment.bone, "attachment " + std::to_string(i));
+    out.bone = require_compiled_bone(scene, table, options, attachment.bone,
+                                     "attachment " + std::to_string(i));
     out.origin = attachment.origin;
     model.attachments.push_back(out);
   }

@@ -14,22 +14,12 @@ namespace {
 
 constexpr float kMinimumThickness = 1.0f; // units, on every axis
 
-int hitbox_bone(const Scene& scene, const BoneTable& table, const CompileOptions& options,
-                const std::string& bone, const std::string& what) {
-  const int index = find_compiled_bone(scene, table, bone);
-  if (index < 0)
-    fail_in_file(options.source_name, what + " names bone \"" + bone +
-                                          "\", which the model does not have: check the name "
-                                          "against the reference SMD's nodes");
-  return index;
-}
-
 // Hit group per compiled bone: its $hgroup, else its parent's, roots 0.
 std::vector<int> hit_groups(const Scene& scene, const BoneTable& table,
                             const CompileOptions& options) {
   std::vector<int> own(table.bones.size(), -1);
   for (const HitGroup& group : scene.game.hit_groups)
-    own[size_t(hitbox_bone(scene, table, options, group.bone, "$hgroup"))] = group.group;
+    own[size_t(require_compiled_bone(scene, table, options, group.bone, "$hgroup"))] = group.group;
   std::vector<int> groups(table.bones.size(), 0);
   for (size_t b = 0; b < table.bones.size(); ++b) {
     const int parent = table.bones[b].parent;
@@ -74,8 +64,8 @@ void automatic_hitboxes(const std::vector<int>& groups, compiled::Model& model) 
 void explicit_hitboxes(const Scene& scene, const BoneTable& table, const CompileOptions& options,
                        compiled::Model& model) {
   for (const Hitbox& box : scene.game.hitboxes)
-    model.hitboxes.push_back(
-        {hitbox_bone(scene, table, options, box.bone, "$hbox"), box.group, box.min, box.max});
+    model.hitboxes.push_back({require_compiled_bone(scene, table, options, box.bone, "$hbox"),
+                              box.group, box.min, box.max});
 }
 
 // The `-h` line for one hitbox, two decimals as studiomdl prints it.

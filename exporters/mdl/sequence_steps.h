@@ -23,6 +23,10 @@ std::vector<uint8_t> mirrored_scene_bones(const Scene& scene);
 // Index of the compiled bone called `name`, ASCII case ignored (renamed name first, then the
 // scene's original name); -1 when there is none.
 int find_compiled_bone(const Scene& scene, const BoneTable& table, const std::string& name);
+// Same, but a missing bone is an error naming `what` refers to it (controllers, attachments,
+// hitboxes, hit groups).
+int require_compiled_bone(const Scene& scene, const BoneTable& table, const CompileOptions& options,
+                          const std::string& bone, const std::string& what);
 
 // ---- sequences_frames.cpp ----
 
