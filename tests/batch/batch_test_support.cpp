@@ -10,34 +10,6 @@ namespace gb::test::batch {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& path) {
-  std::string out = "'";
-  for (char c : path.string()) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-namespace {
-
-// Runs a shell command line, stdout and stderr captured together.
-RunResult capture(const std::string& command) {
-  RunResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-} // namespace
-
-RunResult run_cli(const std::string& arguments) {
-  return capture(quoted(cli_path()) + " " + arguments);
-}
-
 RunResult run_batch(const fs::path& in, const fs::path& out, const std::string& options) {
   return run_cli("batch " + quoted(in) + " " + quoted(out) + " " + options);
 }
@@ -46,8 +18,9 @@ RunResult run_interrupted(const fs::path& in, const fs::path& out, const std::st
                           double seconds) {
   // timeout sends SIGINT; --preserve-status makes its status goldbridge's own (130 after a
   // clean stop), where the shell's "killed by a signal" status would also read 130.
-  return capture("timeout --preserve-status -s INT " + std::to_string(seconds) + " " +
-                 quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) + " " + options);
+  return gb::test::run_shell("timeout --preserve-status -s INT " + std::to_string(seconds) + " " +
+                             quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) + " " +
+                             options);
 }
 
 namespace {

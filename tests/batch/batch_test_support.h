@@ -11,13 +11,11 @@
 
 namespace gb::test::batch {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output; // stdout and stderr together
-};
-
-std::string quoted(const std::filesystem::path& path);
-RunResult run_cli(const std::string& arguments);
+using gb::test::run_cli;
+using gb::test::RunResult;
+inline std::string quoted(const std::filesystem::path& path) {
+  return gb::test::quoted(path.string());
+}
 RunResult run_batch(const std::filesystem::path& in, const std::filesystem::path& out,
                     const std::string& options);
 // The batch, sent SIGINT after `seconds`.

@@ -13,31 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output; // stdout and stderr together
-};
-
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-RunResult run_cli(const std::string& arguments) {
-  RunResult result;
-  const fs::path cli = gb::test::cli_path();
-  std::string command = quoted(cli.string()) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using gb::test::quoted;
+using gb::test::run_cli;
+using gb::test::RunResult;
 
 fs::path crate_qc() {
   return gb::test::source_dir() / "fixtures" / "crate" / "crate.qc";

@@ -22,14 +22,26 @@ std::filesystem::path source_dir();
 // Path to the built goldbridge executable (set by CTest), empty if unknown.
 std::filesystem::path cli_path();
 
+struct RunResult {
+  int exit_code = -1;
+  std::string output; // stdout and stderr together
+};
+
+// `text` single-quoted for the shell.
+std::string quoted(const std::string& text);
+// Runs a shell command line, capturing stdout and stderr together.
+RunResult run_shell(const std::string& command);
+// Runs the goldbridge executable with `arguments` (already quoted where needed).
+RunResult run_cli(const std::string& arguments);
+
 } // namespace gb::test
 
 // Declares `const std::filesystem::path corpus` in the calling test, or stops it (skipped
 // with the reason when the corpus is legitimately absent, failed when it should be there).
-#define GB_REQUIRE_CORPUS(corpus)                                                               \
-  std::string corpus##_skip_reason;                                                             \
-  const std::filesystem::path corpus = ::gb::test::corpus_dir_or_report(&corpus##_skip_reason); \
-  if (corpus.empty()) {                                                                         \
-    if (!corpus##_skip_reason.empty()) GTEST_SKIP() << corpus##_skip_reason;                    \
-    return;                                                                                     \
+#define GB_REQUIRE_CORPUS(corpus)                                                                  \
+  std::string corpus##_skip_reason;                                                                \
+  const std::filesystem::path corpus = ::gb::test::corpus_dir_or_report(&corpus##_skip_reason);    \
+  if (corpus.empty()) {                                                                            \
+    if (!corpus##_skip_reason.empty()) GTEST_SKIP() << corpus##_skip_reason;                       \
+    return;                                                                                        \
   }
