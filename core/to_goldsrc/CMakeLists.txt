@@ -1,0 +1,12 @@
+# Scene -> game-ready Half-Life model: limits, names, body parts, sequences, and the pipeline
+# that runs them with the texture and rigging transforms.
+add_library(goldbridge_core_to_goldsrc STATIC
+  body_parts.cpp
+  bone_limit.cpp
+  bone_merge.cpp
+  missing_uvs.cpp
+  safe_names.cpp
+  sequences_from_animations.cpp
+  texture_names.cpp
+)
+target_link_libraries(goldbridge_core_to_goldsrc PUBLIC goldbridge_core)

@@ -1,0 +1,23 @@
+// Animations of a glTF/FBX/OBJ scene become Half-Life sequences: one sequence per animation,
+// its name made safe for the engine's 32-byte label, its rate kept, and `loop` set when the
+// animation ends in the pose it starts in (so an idle or a walk cycle repeats in the engine).
+#pragma once
+
+#include "core/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace gb {
+
+// True when the last frame's pose equals the first's: every rotation within 1 degree and
+// every non-root position within 0.1 units. Root positions are not compared, because a walk
+// cycle travels; its travel is what motion extraction (LX) takes out.
+bool animation_loops(const Scene& scene, const Animation& animation);
+
+// Adds one sequence per animation when the scene has none yet (a scene from a QC or an MDL
+// already has its own); a scene without animations gets "idle", one frame of the rest pose,
+// since the engine needs at least one sequence. One report line per sequence.
+void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report);
+
+} // namespace gb
