@@ -1,5 +1,6 @@
 add_library(goldbridge_import_qc STATIC
   qc_bodies.cpp
+  qc_fragment.cpp
   qc_lexer.cpp
   qc_reader.cpp
   qc_sequence.cpp

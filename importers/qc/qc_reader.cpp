@@ -71,6 +71,9 @@ glm::vec3 vec3_on_line(ReaderState& state, QcTokenizer& in, const std::string& w
 int use_material(ReaderState& state, const std::string& name, const MaterialOrigin& origin) {
   int index = find_material(state.scene, name);
   if (index >= 0) return index;
+  if (state.fragment)
+    fail_at_line(origin.where.file, origin.where.line, origin.where.column,
+                 "the model has no texture called \"" + name + "\"");
   Material material;
   material.name = name;
   // studiomdl gives every texture whose name contains "chrome" CHROME | FLATSHADE (§11.1).
@@ -90,7 +93,7 @@ static void run_command(ReaderState& state, QcTokenizer& in, const QcToken& comm
   in.skip_line();
 }
 
-static void run_commands(ReaderState& state, QcTokenizer& in) {
+void run_commands(ReaderState& state, QcTokenizer& in) {
   while (auto token = in.next()) {
     if (token->text.empty() || token->text[0] != '$') {
       in.skip_line(); // studiomdl skips every line that does not start with a command

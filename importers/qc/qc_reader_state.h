@@ -49,6 +49,9 @@ struct ReaderState {
   std::vector<LoadedMesh> meshes;
   std::vector<LoadedAnimation> animations;
   std::vector<MaterialOrigin> material_origins; // per Scene::materials entry
+  // A QC fragment applied to a converted model (qc_fragment.h): animations and textures are
+  // the model's own, found by name; nothing is loaded from SMD or BMP files.
+  bool fragment = false;
 };
 
 SourcePosition position_of(const QcToken& token);
@@ -64,6 +67,9 @@ glm::vec3 vec3_on_line(ReaderState& state, QcTokenizer& in, const std::string& w
 
 // The material called `name` (case ignored), created when new.
 int use_material(ReaderState& state, const std::string& name, const MaterialOrigin& origin);
+
+// Runs every command of the QC (or fragment) `in` reads.
+void run_commands(ReaderState& state, QcTokenizer& in);
 
 // Commands, one family per file.
 void read_body(ReaderState& state, QcTokenizer& in);      // $body

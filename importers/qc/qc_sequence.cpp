@@ -3,8 +3,8 @@
 // line is taken as the block (studiomdl would skip it silently), keywords match whole words
 // (studiomdl's prefix match misreads SMDs called e.g. `frame_walk`), a single-line event only
 // takes its option text when that text is quoted or not a keyword.
-#include "core/strings.h"
 #include "core/hl_names.h"
+#include "core/strings.h"
 #include "importers/qc/qc_reader_state.h"
 
 #include <set>
@@ -23,6 +23,11 @@ public:
     seq_.rotate_degrees = state_.origin_rotate;
     seq_.scale = state_.scale;
     seq_.group = state_.group;
+    Sequence* existing = state_.fragment ? converted_sequence(seq_.name) : nullptr;
+    if (existing) { // a fragment adds to the sequence the conversion made (fps, loop)
+      seq_ = *existing;
+      seq_.blends.clear();
+    }
     while (auto token = next_token()) option(*token);
     if (depth_ > 0)
       fail_at_line(command.file, command.line, command.column,
@@ -30,10 +35,21 @@ public:
     if (seq_.blends.empty())
       fail_at_line(command.file, command.line, command.column,
                    "$sequence \"" + seq_.name + "\" names no animation SMD");
-    state_.scene.game.sequences.push_back(std::move(seq_));
+    if (state_.fragment && !existing && !fps_given_)
+      seq_.fps = state_.scene.animations[size_t(seq_.blends.front())].fps;
+    if (existing)
+      *existing = std::move(seq_);
+    else
+      state_.scene.game.sequences.push_back(std::move(seq_));
   }
 
 private:
+  Sequence* converted_sequence(const std::string& name) {
+    for (Sequence& sequence : state_.scene.game.sequences)
+      if (equals_ignore_case(sequence.name, name)) return &sequence;
+    return nullptr;
+  }
+
   std::optional<QcToken> next_token() {
     if (depth_ > 0) return in_.next();
     if (auto token = in_.next_on_line()) return token;
@@ -111,6 +127,7 @@ private:
       seq_.pivots.push_back(pivot);
     } else if (word == "fps") {
       seq_.fps = number("frames per second");
+      fps_given_ = true;
     } else if (word == "origin") {
       seq_.origin.x = number("origin x");
       seq_.origin.y = number("origin y");
@@ -148,6 +165,7 @@ private:
   Sequence seq_;
   int depth_ = 0;
   bool opened_ = false;
+  bool fps_given_ = false;
   int blend_count_ = 0;
 };
 

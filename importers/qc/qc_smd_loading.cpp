@@ -92,6 +92,10 @@ void remap_vertex(Vertex& vertex, const std::vector<int>& bones) {
 } // namespace
 
 int load_mesh(ReaderState& state, const QcToken& name) {
+  if (state.fragment)
+    fail_at_line(name.file, name.line, name.column,
+                 "a QC fragment cannot add reference meshes (\"" + name.text +
+                     "\"): the converted model brings its own");
   const fs::path path = resolve_smd(state, name);
   const std::string key = path.lexically_normal().string();
   if (auto it = state.mesh_by_path.find(key); it != state.mesh_by_path.end()) return it->second;
@@ -125,7 +129,24 @@ int load_mesh(ReaderState& state, const QcToken& name) {
   return index;
 }
 
+// In a fragment, animations are the converted model's own, named as its sequences or as the
+// source's animations (ASCII case ignored).
+static int fragment_animation(const ReaderState& state, const QcToken& name) {
+  const Scene& scene = state.scene;
+  for (const Sequence& sequence : scene.game.sequences)
+    if (equals_ignore_case(sequence.name, name.text) && !sequence.blends.empty())
+      return sequence.blends.front();
+  std::string known;
+  for (size_t a = 0; a < scene.animations.size(); ++a) {
+    if (equals_ignore_case(scene.animations[a].name, name.text)) return int(a);
+    known += (a ? ", " : "") + scene.animations[a].name;
+  }
+  fail_at_line(name.file, name.line, name.column,
+               "the model has no animation called \"" + name.text + "\" (it has: " + known + ")");
+}
+
 int load_animation(ReaderState& state, const QcToken& name) {
+  if (state.fragment) return fragment_animation(state, name);
   const fs::path path = resolve_smd(state, name);
   const std::string key = path.lexically_normal().string();
   if (auto it = state.animation_by_path.find(key); it != state.animation_by_path.end())
