@@ -163,10 +163,7 @@ TEST(Palette, DitheringIsAnOption) {
 }
 
 TEST(Palette, RefusesIndexedInput) {
-  Image indexed;
-  indexed.name = "skin.bmp";
-  indexed.width = indexed.height = 2;
-  indexed.pixels.assign(4, 0);
+  const Image indexed = test::indexed_image("skin.bmp", 2, 2);
   EXPECT_THROW(quantize_to_palette(indexed), Error);
 }
 

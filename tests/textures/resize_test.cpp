@@ -119,10 +119,7 @@ TEST(ResizeToPowerOfTwo, GrowsSmallImages) {
 }
 
 TEST(ResizeToPowerOfTwo, RefusesIndexedAndMalformedImages) {
-  Image indexed;
-  indexed.name = "skin.bmp";
-  indexed.width = indexed.height = 4;
-  indexed.pixels.assign(16, 0);
+  const Image indexed = test::indexed_image("skin.bmp", 4, 4);
   EXPECT_THROW(resize_to_power_of_two(indexed), Error);
   Image short_pixels = make_rgba(5, 5, [](int, int) { return Texel{1, 2, 3, 4}; });
   short_pixels.pixels.pop_back();

@@ -12,6 +12,7 @@
 namespace gb {
 namespace {
 
+using test::indexed_image;
 using test::make_rgba;
 using test::Texel;
 using test::texel_at;
@@ -36,18 +37,6 @@ TEST(BaseColor, MultiplyByOneIsIdentity) {
     return Texel{uint8_t(x * 16 + y), uint8_t(255 - x * 16 - y), uint8_t(x * y), uint8_t(y * 16)};
   });
   EXPECT_EQ(multiply_base_color(rgba, glm::vec4(1.0f)), rgba);
-}
-
-Image indexed_image(const std::string& name, int width, int height) {
-  Image image;
-  image.name = name;
-  image.width = width;
-  image.height = height;
-  image.pixels.resize(size_t(width * height));
-  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = uint8_t(i * 5);
-  for (size_t i = 0; i < image.palette.size(); ++i) image.palette[i] = uint8_t(i * 3);
-  image.palette_colors = 200;
-  return image;
 }
 
 Material material(const std::string& name, int image, glm::vec4 factor = glm::vec4(1.0f),

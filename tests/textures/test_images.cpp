@@ -24,6 +24,18 @@ Image make_rgba(int width, int height, const std::function<Texel(int, int)>& tex
   return image;
 }
 
+Image indexed_image(const std::string& name, int width, int height) {
+  Image image;
+  image.name = name;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(size_t(width * height));
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = uint8_t(i * 5);
+  for (size_t i = 0; i < image.palette.size(); ++i) image.palette[i] = uint8_t(i * 3);
+  image.palette_colors = 200;
+  return image;
+}
+
 Texel texel_at(const Image& rgba, int x, int y) {
   const size_t i = (size_t(y) * size_t(rgba.width) + size_t(x)) * 4;
   return {rgba.pixels[i], rgba.pixels[i + 1], rgba.pixels[i + 2], rgba.pixels[i + 3]};

@@ -16,6 +16,9 @@ using Texel = std::array<uint8_t, 4>;
 Image make_rgba(int width, int height, const std::function<Texel(int, int)>& texel,
                 const std::string& name = "test.png");
 
+// A width x height Indexed8 image of varied indices and palette.
+Image indexed_image(const std::string& name, int width, int height);
+
 Texel texel_at(const Image& rgba, int x, int y);
 
 // A file decoded by OpenImageIO to Rgba8 (grey and RGB get alpha 255).
