@@ -1,0 +1,21 @@
+# Assimp importer (OBJ/FBX/DAE) and OpenImageIO image reader.
+find_package(assimp CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+set(assimp_import_libs goldbridge_import_assimp goldbridge_import_image goldbridge_core
+  assimp::assimp PkgConfig::OpenImageIO)
+set(assimp_import_sources
+  assimp_import_corpus_test.cpp
+  assimp_import_frame_test.cpp
+  assimp_import_memory_test.cpp
+  assimp_import_skinning_test.cpp
+  assimp_import_support.cpp
+  image_reader_test.cpp
+)
+# The same Blender character through glTF and through FBX.
+if(TARGET goldbridge_import_gltf)
+  list(APPEND assimp_import_sources assimp_import_versus_gltf_test.cpp)
+  list(APPEND assimp_import_libs goldbridge_import_gltf)
+endif()
+gb_add_test(NAME test_assimp_import SOURCES ${assimp_import_sources} LIBS ${assimp_import_libs})
