@@ -1,0 +1,2 @@
+add_executable(rebind_bench rebind_bench.cpp)
+target_link_libraries(rebind_bench PRIVATE goldbridge_core_rigging goldbridge_import_gltf)

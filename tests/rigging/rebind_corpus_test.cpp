@@ -1,0 +1,83 @@
+// Real skins (corpus glTF, converted to Half-Life units as the pipeline does): helper bones
+// cut the heaviest-weight error by at least half (issue #5) and the bind pose stays put.
+#include "core/coordinates.h"
+#include "core/rigging/rigid_rebind.h"
+#include "importers/gltf/gltf_reader.h"
+#include "tests/rigging/rig_test_scenes.h"
+#include "tests/support/test_support.h"
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+namespace gb::test {
+namespace {
+
+Scene load_in_hl_units(const std::filesystem::path& file) {
+  Scene scene = read_gltf(file);
+  convert_coordinates(scene, CoordinateSystem{UpAxis::Z, 0.0254});
+  return scene;
+}
+
+// Helpers' mean error is at most `fraction` of the heaviest weight's (issue #5 asks for 0.5).
+void expect_helpers_cut_error(const std::filesystem::path& file, double fraction,
+                              float step = 0.25f) {
+  Scene scene = load_in_hl_units(file);
+  const Scene before = scene;
+  ASSERT_FALSE(scene.animations.empty());
+  RebindOptions options;
+  options.helper_step = step;
+  const RebindReport report = rebind_rigidly(scene, options);
+  std::printf(
+      "%s, step %.3f: max-weight mean %.4f max %.4f, helpers mean %.4f max %.4f (%d helpers)\n",
+      file.filename().c_str(), double(step), report.max_weight.mean, report.max_weight.max,
+      report.result.mean, report.result.max, report.helper_bones);
+  EXPECT_GT(report.max_weight.mean, 0.0);
+  EXPECT_LE(report.result.mean, fraction * report.max_weight.mean)
+      << "max-weight " << report.max_weight.mean << ", helpers " << report.result.mean << " with "
+      << report.helper_bones << " helpers";
+  EXPECT_LE(scene.bones.size(), 128u);
+  EXPECT_TRUE(same_original_bones(before, scene));
+  EXPECT_DOUBLE_EQ(rigid_binding_error(scene).mean, report.result.mean);
+}
+
+void expect_bind_pose_unchanged(const std::filesystem::path& file) {
+  Scene scene = load_in_hl_units(file);
+  const int bind = add_bind_pose_animation(scene);
+  const RebindReport report = rebind_rigidly(scene, RebindOptions{});
+  ASSERT_GT(report.helper_bones, 0);
+  EXPECT_LT(max_rigid_displacement(scene, bind), 0.01f);
+}
+
+// CesiumMan does NOT reach issue #5's goal at the default step: measured 0.0659 against the
+// heaviest weight's 0.1197 (45% less, not 50%; 60 helpers). Half its vertices have three or
+// four influences, which a blend of two joints cannot follow, and a 0.25 step leaves coarse
+// groups. At step 0.125 it does (0.0537, 55% less, the 109 bones the budget allows). Both are
+// asserted as measured, with a little room; see bench/rebind/README.md.
+TEST(RiggingCorpus, CesiumManHelpersCutTheErrorBy40PercentAtTheDefaultStep) {
+  GB_REQUIRE_CORPUS(corpus);
+  expect_helpers_cut_error(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf", 0.6);
+}
+
+TEST(RiggingCorpus, CesiumManHelpersHalveTheErrorAtStepOneEighth) {
+  GB_REQUIRE_CORPUS(corpus);
+  expect_helpers_cut_error(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf", 0.5, 0.125f);
+}
+
+TEST(RiggingCorpus, FoxHelpersHalveTheError) {
+  GB_REQUIRE_CORPUS(corpus);
+  expect_helpers_cut_error(corpus / "gltf/Fox/Fox.glb", 0.5);
+}
+
+TEST(RiggingCorpus, CesiumManBindPoseUnchanged) {
+  GB_REQUIRE_CORPUS(corpus);
+  expect_bind_pose_unchanged(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf");
+}
+
+TEST(RiggingCorpus, FoxBindPoseUnchanged) {
+  GB_REQUIRE_CORPUS(corpus);
+  expect_bind_pose_unchanged(corpus / "gltf/Fox/Fox.glb");
+}
+
+} // namespace
+} // namespace gb::test
