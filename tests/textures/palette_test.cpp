@@ -176,7 +176,7 @@ TEST(PaletteCorpus, RealTexturesQuantiseWell) {
     double floor_db;
   };
   for (const Case& c :
-       {Case{"gltf/CesiumMan/glTF/CesiumMan.jpg", 38.0}, Case{"obj/spider/drkwood2.jpg", 38.0}}) {
+       {Case{"gltf/CesiumMan/glTF/CesiumMan.jpg", 52.0}, Case{"obj/spider/drkwood2.jpg", 44.0}}) {
     SCOPED_TRACE(c.path);
     const Image resized = resize_to_power_of_two(test::read_rgba(corpus / c.path));
     const PaletteResult result = quantize_to_palette(resized);

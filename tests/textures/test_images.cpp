@@ -2,9 +2,9 @@
 
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 namespace gb::test {
 
@@ -42,23 +42,32 @@ Texel texel_at(const Image& rgba, int x, int y) {
 }
 
 Image read_rgba(const std::filesystem::path& path) {
-  OIIO::ImageBuf file(path.string());
-  if (!file.read(0, 0, true, OIIO::TypeDesc::UINT8))
-    throw std::runtime_error(path.string() + ": " + file.geterror());
-  const int channels = file.spec().nchannels;
-  // Channel map: grey -> RGB from channel 0; a missing alpha channel becomes 1.0.
-  const int map[4] = {0, channels >= 3 ? 1 : 0, channels >= 3 ? 2 : 0,
-                      channels == 4 || channels == 2 ? channels - 1 : -1};
-  const float fill[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-  const OIIO::ImageBuf rgba = OIIO::ImageBufAlgo::channels(file, 4, map, fill);
+  // ImageInput rather than ImageBuf: ImageBuf goes through OpenImageIO's image cache, which
+  // can hand back an older version of a file rewritten under the same name (bench/palette).
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) throw std::runtime_error(path.string() + ": " + OIIO::geterror());
+  const OIIO::ImageSpec spec = input->spec();
+  const int channels = spec.nchannels;
+  std::vector<uint8_t> file(size_t(spec.width) * size_t(spec.height) * size_t(channels));
+  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, file.data()))
+    throw std::runtime_error(path.string() + ": " + input->geterror());
   Image image;
   image.name = path.filename().string();
-  image.width = rgba.spec().width;
-  image.height = rgba.spec().height;
+  image.width = spec.width;
+  image.height = spec.height;
   image.format = PixelFormat::Rgba8;
   image.palette_colors = 0;
   image.pixels.resize(size_t(image.width) * size_t(image.height) * 4);
-  rgba.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, image.pixels.data());
+  // Grey (and grey + alpha) repeat channel 0; no alpha channel means opaque.
+  const bool colour = channels >= 3, alpha = channels == 2 || channels == 4;
+  for (size_t i = 0; i < image.pixels.size() / 4; ++i) {
+    const uint8_t* in = &file[i * size_t(channels)];
+    uint8_t* out = &image.pixels[i * 4];
+    out[0] = in[0];
+    out[1] = colour ? in[1] : in[0];
+    out[2] = colour ? in[2] : in[0];
+    out[3] = alpha ? in[channels - 1] : 255;
+  }
   return image;
 }
 
