@@ -3,6 +3,8 @@
 #include "core/coordinates.h"
 #include "exporters/gltf/gltf_steps.h"
 
+#include <cstring>
+
 namespace gb::gltf {
 namespace {
 
@@ -16,51 +18,53 @@ glm::vec3 travel_in_gltf(const Scenes& scenes, const Sequence& sequence) {
   if (!(sequence.motion & kMotionLY)) engine.y = 0.0f;
   if (!(sequence.motion & kMotionLZ)) engine.z = 0.0f;
   const glm::vec3 smd{engine.y, -engine.x, engine.z};
-  const double scale =
-      scenes.source.coordinates.metres_per_unit / scenes.converted.coordinates.metres_per_unit;
+  const double scale = scenes.options.scale / scenes.converted.coordinates.metres_per_unit;
   return basis_change(scenes.source.coordinates.up, UpAxis::Y) * smd * float(scale);
 }
 
+// Keys of one bone, reused from bone to bone: translations xyz, rotations xyzw per frame.
 struct Tracks {
-  std::vector<glm::vec3> translations;
-  std::vector<glm::vec4> rotations; // x, y, z, w
+  std::vector<float> translations;
+  std::vector<float> rotations;
 };
 
-// Poses of bone `b` over the animation; absent bones hold their rest pose.
-Tracks bone_tracks(const Scenes& scenes, int animation, int b, const glm::vec3& travel) {
-  const Animation& converted = scenes.converted.animations[size_t(animation)];
-  const Animation& source = scenes.source.animations[size_t(animation)];
-  const Bone& bone = scenes.converted.bones[size_t(b)];
-  const bool present =
-      converted.bone_present.empty() ||
-      (size_t(b) < converted.bone_present.size() && converted.bone_present[size_t(b)]);
-  const bool root = bone.parent < 0 || bone.parent >= b;
-  const int frames = converted.frame_count();
-  Tracks tracks;
-  glm::quat previous{1.0f, 0.0f, 0.0f, 0.0f};
-  for (int f = 0; f < frames; ++f) {
-    NodePose pose =
-        present ? node_pose(converted.pose(f, b), source.pose(f, b), scenes.source.coordinates.up)
-                : node_pose(bone.rest, scenes.source.bones[size_t(b)].rest,
-                            scenes.source.coordinates.up);
-    if (root && frames > 1) pose.translation += travel * (float(f) / float(frames - 1));
-    // q and -q are one rotation; keep neighbours in one hemisphere so no player spins the
-    // long way round between two keys.
-    if (f > 0 && glm::dot(pose.rotation, previous) < 0.0f) pose.rotation = -pose.rotation;
-    previous = pose.rotation;
-    tracks.translations.push_back(pose.translation);
-    tracks.rotations.push_back(
-        {pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
-  }
-  return tracks;
+bool animates(const Animation& animation, int b) {
+  return animation.bone_present.empty() ||
+         (size_t(b) < animation.bone_present.size() && animation.bone_present[size_t(b)]);
 }
 
-void add_channel(Json& animation, int input, int output, int node, const char* path) {
-  int sampler = int(animation["samplers"].size());
-  animation["samplers"].push_back(
-      {{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
-  animation["channels"].push_back(
-      {{"sampler", sampler}, {"target", {{"node", node}, {"path", path}}}});
+// Poses of bone `b` over the animation; absent bones hold their rest pose.
+void bone_tracks(const Scenes& scenes, const Animation& animation, int b, const glm::vec3& travel,
+                 Tracks& tracks) {
+  const Bone& source_bone = scenes.source.bones[size_t(b)];
+  const bool present = animates(animation, b);
+  const bool root = source_bone.parent < 0 || source_bone.parent >= b;
+  const int frames = animation.frame_count();
+  const PointChange change = point_change(scenes);
+  const UpAxis up = scenes.source.coordinates.up;
+  tracks.translations.resize(size_t(frames) * 3);
+  tracks.rotations.resize(size_t(frames) * 4);
+  glm::vec3 previous_euler{0.0f};
+  glm::quat previous{1.0f, 0.0f, 0.0f, 0.0f};
+  for (int f = 0; f < frames; ++f) {
+    const BonePose& pose = present ? animation.pose(f, b) : source_bone.rest;
+    glm::vec3 translation = apply(change, pose.position);
+    if (root && frames > 1) translation += travel * (float(f) / float(frames - 1));
+    // Bones often hold still for many frames: the same angles (bit for bit) give the key
+    // before, its hemisphere included, without the sines and cosines.
+    if (f == 0 || std::memcmp(&pose.rotation, &previous_euler, sizeof previous_euler) != 0) {
+      glm::quat rotation = gltf_rotation(pose.rotation, up);
+      // q and -q are one rotation; keep neighbours in one hemisphere so no player spins the
+      // long way round between two keys.
+      if (f > 0 && glm::dot(rotation, previous) < 0.0f) rotation = -rotation;
+      previous = rotation;
+      previous_euler = pose.rotation;
+    }
+    float* t = &tracks.translations[size_t(f) * 3];
+    t[0] = translation.x, t[1] = translation.y, t[2] = translation.z;
+    float* r = &tracks.rotations[size_t(f) * 4];
+    r[0] = previous.x, r[1] = previous.y, r[2] = previous.z, r[3] = previous.w;
+  }
 }
 
 bool writable(const Scene& scene, int animation) {
@@ -69,30 +73,37 @@ bool writable(const Scene& scene, int animation) {
   return a.bone_count == int(scene.bones.size()) && a.frame_count() > 0 && !scene.bones.empty();
 }
 
-// `s` is the sequence's index in the scene, -1 for a stand-in (see write_animations).
+// `s` is the sequence's index in the scene, -1 for a stand-in (see write_animations). All keys
+// of the animation share one buffer view.
 void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequence, int s,
                      size_t k) {
   const int index = sequence.blends[k];
-  const int frames = scenes.converted.animations[size_t(index)].frame_count();
+  const Animation& source = scenes.source.animations[size_t(index)];
+  const int frames = source.frame_count();
   const float fps = sequence.fps > 0.0f ? sequence.fps : 30.0f;
   std::vector<float> times;
   for (int f = 0; f < frames; ++f) times.push_back(float(f) / fps);
-  const int input = add_scalars(doc, times, true);
+  const int view = begin_buffer_view(doc);
+  const int input = add_view_floats(doc, view, times, 1, "SCALAR", true);
   const glm::vec3 travel = travel_in_gltf(scenes, sequence);
-  Json animation = Json::object();
-  animation["name"] =
+  AnimationEntry animation;
+  animation.name =
       sequence.blends.size() > 1 ? sequence.name + "_blend" + std::to_string(k) : sequence.name;
-  animation["channels"] = Json::array();
-  animation["samplers"] = Json::array();
-  for (int b = 0; b < int(scenes.converted.bones.size()); ++b) {
-    Tracks tracks = bone_tracks(scenes, index, b, travel);
-    add_channel(animation, input, add_vec3(doc, tracks.translations, 0, false), b, "translation");
-    add_channel(animation, input, add_vec4(doc, tracks.rotations, 0), b, "rotation");
+  Tracks tracks;
+  for (int b = 0; b < int(scenes.source.bones.size()); ++b) {
+    bone_tracks(scenes, source, b, travel, tracks);
+    const int translations = add_view_floats(doc, view, tracks.translations, 3, "VEC3", false);
+    const int rotations = add_view_floats(doc, view, tracks.rotations, 4, "VEC4", false);
+    animation.channels.push_back({input, translations, b, "translation"});
+    animation.channels.push_back({input, rotations, b, "rotation"});
   }
-  animation["extras"] = sequence_extras(sequence, s, int(k));
-  animation["extras"]["animation"] = scenes.source.animations[size_t(index)].name;
-  animation["extras"]["restored_linear_movement"] = travel != glm::vec3(0.0f);
-  append(doc, "animations", std::move(animation));
+  JsonWriter extras(animation.extras);
+  extras.begin_object();
+  sequence_members(extras, sequence, s, int(k));
+  extras.member("animation", source.name);
+  extras.member("restored_linear_movement", travel != glm::vec3(0.0f));
+  extras.end_object();
+  doc.animations.push_back(std::move(animation));
 }
 
 } // namespace
@@ -102,7 +113,7 @@ int write_animations(Document& doc, const Scenes& scenes) {
   const auto& sequences = scenes.source.game.sequences;
   for (size_t s = 0; s < sequences.size(); ++s) {
     for (size_t k = 0; k < sequences[s].blends.size(); ++k) {
-      if (!writable(scenes.converted, sequences[s].blends[k])) continue;
+      if (!writable(scenes.source, sequences[s].blends[k])) continue;
       write_animation(doc, scenes, sequences[s], int(s), k);
       ++written;
     }
@@ -114,7 +125,7 @@ int write_animations(Document& doc, const Scenes& scenes) {
     for (int blend : sequence.blends)
       if (blend >= 0 && size_t(blend) < played.size()) played[size_t(blend)] = true;
   for (size_t a = 0; a < played.size(); ++a) {
-    if (played[a] || !writable(scenes.converted, int(a))) continue;
+    if (played[a] || !writable(scenes.source, int(a))) continue;
     Sequence stand_in;
     stand_in.name = scenes.source.animations[a].name;
     stand_in.fps = scenes.source.animations[a].fps;

@@ -1,18 +1,13 @@
 #include "exporters/gltf/gltf_container.h"
 
 #include "core/files.h"
+#include "exporters/gltf/gltf_json_text.h"
 
 #include <cstdio>
 #include <string>
 
 namespace gb::gltf {
 namespace {
-
-// JSON text; names from old models may hold bytes that are not UTF-8, which are replaced
-// rather than failing the export.
-std::string dump(const Json& json, int indent) {
-  return json.dump(indent, ' ', false, Json::error_handler_t::replace);
-}
 
 void put_u32(std::string& out, uint32_t value) {
   for (int i = 0; i < 4; ++i) out.push_back(char((value >> (8 * i)) & 0xff));
@@ -52,20 +47,22 @@ void write_glb(Document& doc, const std::filesystem::path& output) {
     image["mimeType"] = "image/png";
   }
   set_buffer(doc, nullptr);
-  std::string json = dump(doc.root, -1);
+  std::string json = document_json(doc);
   json.resize((json.size() + 3) & ~size_t(3), ' ');
-  std::string bin(doc.bin.begin(), doc.bin.end());
-  bin.resize((bin.size() + 3) & ~size_t(3), '\0');
-  std::string out = "glTF";
+  const size_t bin_size = (doc.bin.size() + 3) & ~size_t(3);
+  std::string out;
+  out.reserve(12 + 8 + json.size() + 8 + bin_size);
+  out = "glTF";
   put_u32(out, 2);
-  put_u32(out, uint32_t(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size())));
+  put_u32(out, uint32_t(12 + 8 + json.size() + (bin_size == 0 ? 0 : 8 + bin_size)));
   put_u32(out, uint32_t(json.size()));
   out += "JSON";
   out += json;
-  if (!bin.empty()) {
-    put_u32(out, uint32_t(bin.size()));
-    out += std::string("BIN\0", 4);
-    out += bin;
+  if (bin_size != 0) {
+    put_u32(out, uint32_t(bin_size));
+    out.append("BIN\0", 4);
+    out.append(reinterpret_cast<const char*>(doc.bin.data()), doc.bin.size());
+    out.resize(out.size() + (bin_size - doc.bin.size()), '\0');
   }
   write_file_atomic(output, out);
 }
@@ -76,15 +73,18 @@ void write_gltf_files(Document& doc, const std::filesystem::path& output) {
   for (size_t i = 0; i < doc.images.size(); ++i) {
     const std::string file = stem + "_" + std::to_string(i) + "_" + doc.images[i].file_name;
     doc.root["images"][i]["uri"] = uri_encode(file);
+    const std::vector<uint8_t>& png = doc.images[i].png;
     write_file_atomic(folder / file,
-                      std::string(doc.images[i].png.begin(), doc.images[i].png.end()));
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   }
   const std::string bin_name = stem + ".bin";
   const std::string bin_uri = uri_encode(bin_name);
   set_buffer(doc, &bin_uri);
   if (!doc.bin.empty())
-    write_file_atomic(folder / bin_name, std::string(doc.bin.begin(), doc.bin.end()));
-  write_file_atomic(output, dump(doc.root, 2) + "\n");
+    write_file_atomic(
+        folder / bin_name,
+        std::string_view(reinterpret_cast<const char*>(doc.bin.data()), doc.bin.size()));
+  write_file_atomic(output, indented_json(document_json(doc), 2) + "\n");
 }
 
 } // namespace gb::gltf

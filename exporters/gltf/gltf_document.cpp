@@ -11,29 +11,26 @@ template <typename T> std::span<const uint8_t> bytes_of(const std::vector<T>& va
 }
 
 // Component-wise min/max of `count` elements of `components` floats.
-void write_bounds(Json& accessor, const float* data, size_t count, int components) {
-  Json min = Json::array(), max = Json::array();
-  for (int c = 0; c < components; ++c) {
-    float lo = data[c], hi = data[c];
-    for (size_t i = 1; i < count; ++i) {
-      lo = std::min(lo, data[i * components + c]);
-      hi = std::max(hi, data[i * components + c]);
+void set_bounds(Accessor& accessor, const float* data, size_t count, int components) {
+  accessor.min.assign(data, data + components);
+  accessor.max.assign(data, data + components);
+  for (size_t i = 1; i < count; ++i) {
+    for (int c = 0; c < components; ++c) {
+      accessor.min[size_t(c)] = std::min(accessor.min[size_t(c)], data[i * components + c]);
+      accessor.max[size_t(c)] = std::max(accessor.max[size_t(c)], data[i * components + c]);
     }
-    min.push_back(lo);
-    max.push_back(hi);
   }
-  accessor["min"] = min;
-  accessor["max"] = max;
 }
 
 int add_accessor(Document& doc, std::span<const uint8_t> bytes, int target, int component_type,
                  size_t count, const char* type) {
-  Json accessor = Json::object();
-  accessor["bufferView"] = add_buffer_view(doc, bytes, target);
-  accessor["componentType"] = component_type;
-  accessor["count"] = count;
-  accessor["type"] = type;
-  return append(doc, "accessors", std::move(accessor));
+  Accessor accessor;
+  accessor.view = add_buffer_view(doc, bytes, target);
+  accessor.component_type = component_type;
+  accessor.count = count;
+  accessor.type = type;
+  doc.accessors.push_back(std::move(accessor));
+  return int(doc.accessors.size()) - 1;
 }
 
 int add_floats(Document& doc, const float* data, size_t count, int components, const char* type,
@@ -41,8 +38,7 @@ int add_floats(Document& doc, const float* data, size_t count, int components, c
   std::span<const uint8_t> bytes{reinterpret_cast<const uint8_t*>(data),
                                  count * size_t(components) * sizeof(float)};
   int index = add_accessor(doc, bytes, target, kFloat, count, type);
-  if (with_bounds && count > 0)
-    write_bounds(doc.root["accessors"][size_t(index)], data, count, components);
+  if (with_bounds && count > 0) set_bounds(doc.accessors[size_t(index)], data, count, components);
   return index;
 }
 
@@ -61,15 +57,35 @@ void use_extension(Document& doc, const std::string& name) {
   if (std::find(used.begin(), used.end(), name) == used.end()) used.push_back(name);
 }
 
-int add_buffer_view(Document& doc, std::span<const uint8_t> bytes, int target) {
+int begin_buffer_view(Document& doc) {
   doc.bin.resize((doc.bin.size() + 3) & ~size_t(3), 0);
-  Json view = Json::object();
-  view["buffer"] = 0;
-  view["byteOffset"] = doc.bin.size();
-  view["byteLength"] = bytes.size();
-  if (target != 0) view["target"] = target;
+  doc.views.push_back(BufferView{doc.bin.size(), 0, 0});
+  return int(doc.views.size()) - 1;
+}
+
+int add_buffer_view(Document& doc, std::span<const uint8_t> bytes, int target) {
+  const int view = begin_buffer_view(doc);
+  doc.views.back().length = bytes.size();
+  doc.views.back().target = target;
   doc.bin.insert(doc.bin.end(), bytes.begin(), bytes.end());
-  return append(doc, "bufferViews", std::move(view));
+  return view;
+}
+
+int add_view_floats(Document& doc, int view, std::span<const float> values, int components,
+                    const char* type, bool with_bounds) {
+  BufferView& open = doc.views[size_t(view)];
+  Accessor accessor;
+  accessor.view = view;
+  accessor.offset = open.length; // floats only: stays 4-byte aligned
+  accessor.count = values.size() / size_t(components);
+  accessor.type = type;
+  if (with_bounds && accessor.count > 0)
+    set_bounds(accessor, values.data(), accessor.count, components);
+  const auto* bytes = reinterpret_cast<const uint8_t*>(values.data());
+  doc.bin.insert(doc.bin.end(), bytes, bytes + values.size_bytes());
+  open.length += values.size_bytes();
+  doc.accessors.push_back(std::move(accessor));
+  return int(doc.accessors.size()) - 1;
 }
 
 int add_scalars(Document& doc, const std::vector<float>& values, bool with_bounds) {

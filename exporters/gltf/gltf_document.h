@@ -1,6 +1,10 @@
-// The glTF document while it is being built: the JSON tree (insertion-ordered, so the output
-// bytes only depend on the order of the calls) and the one binary buffer.
+// The glTF document while it is being built: a JSON tree for the small, varied parts
+// (insertion-ordered, so the output bytes only depend on the order of the calls), plain
+// records for the thousands of accessors, buffer views and animation channels a model with
+// many sequences has (written as text directly: gltf_json_text.h), and the one binary buffer.
 #pragma once
+
+#include "core/scene.h"
 
 #include <cstdint>
 #include <span>
@@ -26,14 +30,56 @@ enum : int {
   kElementArrayBuffer = 34963,
 };
 
-// A PNG the container stores in the buffer (.glb) or beside the file (.gltf).
+// A PNG the container stores in the buffer (.glb) or beside the file (.gltf). `source` and
+// `masked` say what to encode until `png` is filled (gltf_png.h: encode_pngs).
 struct ImageFile {
   std::string file_name; // used for .gltf
+  const Image* source = nullptr;
+  bool masked = false;
   std::vector<uint8_t> png;
 };
 
+struct BufferView {
+  size_t offset = 0; // in the buffer
+  size_t length = 0;
+  int target = 0; // 0 = none
+};
+
+struct Accessor {
+  int view = 0;
+  size_t offset = 0; // in the view
+  int component_type = kFloat;
+  size_t count = 0;
+  const char* type = "SCALAR";
+  std::vector<float> min, max; // empty: not written
+};
+
+// One LINEAR sampler and the channel that plays it (sampler i belongs to channel i).
+struct AnimationChannel {
+  int input = 0;  // accessor of key times
+  int output = 0; // accessor of values
+  int node = 0;
+  const char* path = "translation";
+};
+
+struct AnimationEntry {
+  std::string name;
+  std::vector<AnimationChannel> channels;
+  std::string extras; // JSON text of an object
+};
+
+// A top-level member already written as JSON text.
+struct TextMember {
+  std::string key;
+  std::string json;
+};
+
 struct Document {
-  Json root = Json::object();
+  Json root = Json::object(); // every top-level member but the ones below
+  std::vector<TextMember> text_members;
+  std::vector<Accessor> accessors;
+  std::vector<BufferView> views;
+  std::vector<AnimationEntry> animations;
   std::vector<uint8_t> bin;
   std::vector<ImageFile> images; // images[i] is root["images"][i]
 };
@@ -45,6 +91,13 @@ void use_extension(Document& doc, const std::string& name);
 
 // Copies bytes into the buffer (4-byte aligned) and adds a buffer view; target 0 = none.
 int add_buffer_view(Document& doc, std::span<const uint8_t> bytes, int target);
+// A buffer view that grows with every add_view_floats; ended by the next begin or
+// add_buffer_view (glTF lets many accessors share one view: animations put all their keys in
+// one instead of one view per channel).
+int begin_buffer_view(Document& doc);
+// Float accessor whose data is appended to the open view `view` (the last one begun).
+int add_view_floats(Document& doc, int view, std::span<const float> values, int components,
+                    const char* type, bool with_bounds);
 
 // Float accessors; `with_bounds` writes min/max (POSITION and animation inputs need them).
 int add_scalars(Document& doc, const std::vector<float>& values, bool with_bounds);

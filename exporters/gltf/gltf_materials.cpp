@@ -1,5 +1,4 @@
 // Materials, textures, images and samplers; skin families as KHR_materials_variants.
-#include "exporters/gltf/gltf_png.h"
 #include "exporters/gltf/gltf_steps.h"
 
 #include <map>
@@ -46,7 +45,7 @@ private:
     std::string stem = safe_stem(source.name) + (masked ? "_masked" : "");
     Json json = Json::object();
     json["name"] = stem;
-    doc_.images.push_back(ImageFile{stem + ".png", encode_png(source, masked)});
+    doc_.images.push_back(ImageFile{stem + ".png", &source, masked, {}}); // encoded later
     return images_[key] = append(doc_, "images", std::move(json));
   }
 

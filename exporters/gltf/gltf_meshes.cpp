@@ -103,9 +103,8 @@ int write_mesh(Document& doc, const Scenes& scenes, int index) {
   if (skinned) rebind = rebind_matrices(scenes, index);
   std::map<int, Primitive> primitives; // by material: sorted, so the output order is fixed
   for (const Triangle& t : mesh.triangles) {
-    int material = (t.material >= 0 && size_t(t.material) < scenes.converted.materials.size())
-                       ? t.material
-                       : -1;
+    int material =
+        (t.material >= 0 && size_t(t.material) < scenes.source.materials.size()) ? t.material : -1;
     Primitive& p = primitives[material];
     for (const Vertex& v : t.corners) add_corner(p, make_corner(v, rebind, mesh.name));
   }

@@ -2,27 +2,21 @@
 
 #include "core/error.h"
 
+#include <thread>
+
 #include <png.h>
+#include <zlib.h>
 
 namespace gb::gltf {
 namespace {
 
-std::vector<uint8_t> to_rgba(const Image& image, bool masked) {
+void check_size(const Image& image) {
   const size_t texels = size_t(image.width) * size_t(image.height);
   const size_t bytes_per_texel = image.format == PixelFormat::Rgba8 ? 4 : 1;
   if (image.width <= 0 || image.height <= 0 || image.pixels.size() != texels * bytes_per_texel)
     fail_in_file(image.name, "image has " + std::to_string(image.pixels.size()) +
                                  " bytes of pixels for " + std::to_string(image.width) + "x" +
                                  std::to_string(image.height));
-  if (image.format == PixelFormat::Rgba8) return image.pixels;
-  std::vector<uint8_t> rgba(texels * 4);
-  for (size_t i = 0; i < texels; ++i) {
-    const uint8_t index = image.pixels[i];
-    for (int c = 0; c < 3; ++c)
-      rgba[i * 4 + size_t(c)] = image.palette[size_t(index) * 3 + size_t(c)];
-    rgba[i * 4 + 3] = (masked && index == 255) ? 0 : 255;
-  }
-  return rgba;
 }
 
 void append_bytes(png_structp png, png_bytep data, png_size_t length) {
@@ -32,13 +26,33 @@ void append_bytes(png_structp png, png_bytep data, png_size_t length) {
 
 void flush_nothing(png_structp) {}
 
+// Colour type, palette and transparency of `image` (the chunks before the pixels).
+void describe(png_structp png, png_infop info, const Image& image, bool masked) {
+  const bool indexed = image.format == PixelFormat::Indexed8;
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
+               indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (!indexed) return;
+  png_color palette[256];
+  for (int i = 0; i < 256; ++i)
+    palette[i] = png_color{image.palette[size_t(i) * 3], image.palette[size_t(i) * 3 + 1],
+                           image.palette[size_t(i) * 3 + 2]};
+  png_set_PLTE(png, info, palette, 256);
+  if (!masked) return;
+  png_byte alpha[256];
+  for (int i = 0; i < 256; ++i) alpha[i] = i == 255 ? 0 : 255;
+  png_set_tRNS(png, info, alpha, 256, nullptr);
+}
+
 } // namespace
 
 std::vector<uint8_t> encode_png(const Image& image, bool masked) {
-  std::vector<uint8_t> rgba = to_rgba(image, masked);
+  check_size(image);
+  const size_t row_bytes = size_t(image.width) * (image.format == PixelFormat::Rgba8 ? 4 : 1);
   std::vector<uint8_t> out;
   std::vector<png_bytep> rows(size_t(image.height));
-  for (size_t y = 0; y < rows.size(); ++y) rows[y] = rgba.data() + y * size_t(image.width) * 4;
+  for (size_t y = 0; y < rows.size(); ++y)
+    rows[y] = const_cast<png_bytep>(image.pixels.data() + y * row_bytes); // libpng only reads
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -51,17 +65,42 @@ std::vector<uint8_t> encode_png(const Image& image, bool masked) {
     fail_in_file(image.name, "PNG encoding failed");
   }
   png_set_write_fn(png, &out, append_bytes, flush_nothing);
-  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
-               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  // Fast settings: zlib level 6 with every row filter tried was 69% of a whole model
-  // conversion (bench/convert); textures of 8-bit origin compress well enough with SUB at 3.
-  png_set_compression_level(png, 3);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  describe(png, info, image, masked);
+  // Indexed texels are stored, not deflated: Half-Life skins are noisy 8-bit art that deflate
+  // shrinks by a third at best, for more instructions than the whole rest of the export even
+  // at zlib level 1 (bench/convert/README.md); stored indices are still smaller than the
+  // deflated RGBA PNGs this writer made of them before. Palette indices gain nothing from row
+  // filters (the PNG specification advises none). RGBA (from other formats) keeps zlib level 3
+  // with the SUB filter.
+  const bool indexed = image.format == PixelFormat::Indexed8;
+  png_set_compression_level(png, indexed ? Z_NO_COMPRESSION : 3);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, indexed ? PNG_FILTER_NONE : PNG_FILTER_SUB);
   png_set_rows(png, info, rows.data());
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+PngEncoding start_png_encoding(const std::vector<ImageFile>& images) {
+  std::vector<std::pair<const Image*, bool>> jobs;
+  size_t bytes = 0;
+  for (const ImageFile& file : images) {
+    jobs.emplace_back(file.source, file.masked);
+    bytes += file.source->pixels.size();
+  }
+  auto encode = [jobs = std::move(jobs)] {
+    std::vector<std::vector<uint8_t>> pngs;
+    for (const auto& [image, masked] : jobs) pngs.push_back(encode_png(*image, masked));
+    return pngs;
+  };
+  // A thread costs more than encoding a few small textures.
+  const bool worth_a_thread = bytes >= 256 * 1024 && std::thread::hardware_concurrency() > 1;
+  return std::async(worth_a_thread ? std::launch::async : std::launch::deferred, std::move(encode));
+}
+
+void finish_png_encoding(PngEncoding& encoding, std::vector<ImageFile>& images) {
+  std::vector<std::vector<uint8_t>> pngs = encoding.get();
+  for (size_t i = 0; i < images.size(); ++i) images[i].png = std::move(pngs[i]);
 }
 
 } // namespace gb::gltf

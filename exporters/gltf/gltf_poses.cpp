@@ -1,14 +1,24 @@
 #include "exporters/gltf/gltf_steps.h"
 
+#include "core/coordinates.h"
 #include "core/math.h"
 
 namespace gb::gltf {
 
-NodePose node_pose(const BonePose& converted, const BonePose& source, UpAxis source_up) {
-  glm::quat q = euler_to_quat(source.rotation);
+PointChange point_change(const Scenes& scenes) {
+  return PointChange{basis_change(scenes.source.coordinates.up, scenes.converted.coordinates.up),
+                     scenes.options.scale / scenes.converted.coordinates.metres_per_unit};
+}
+
+glm::quat gltf_rotation(const glm::vec3& euler, UpAxis source_up) {
+  glm::quat q = euler_to_quat(euler);
   // Z-up -> Y-up: (qx, qy, qz, qw) -> (qx, qz, -qy, qw), i.e. B q B^-1 for B = -90 deg about X.
   if (source_up == UpAxis::Z) q = glm::quat(q.w, q.x, q.z, -q.y);
-  return NodePose{converted.position, glm::normalize(q)};
+  return glm::normalize(q);
+}
+
+NodePose node_pose(const BonePose& converted, const BonePose& source, UpAxis source_up) {
+  return NodePose{converted.position, gltf_rotation(source.rotation, source_up)};
 }
 
 std::vector<NodePose> rest_node_poses(const Scenes& scenes) {

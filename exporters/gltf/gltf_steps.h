@@ -1,15 +1,20 @@
 // The steps of write_gltf, each filling one part of the document. They read two scenes: the
-// caller's `source` (HL frame and units, used for rotations and for extras, which keep the
-// scene's own values) and `converted`, a copy in glTF's Y-up metres (positions, vertices).
+// caller's `source` (HL frame and units, used for rotations, animations and extras, which keep
+// the scene's own values; its metres_per_unit is options.scale, whatever the scene says) and
+// `converted`, a partial copy in glTF's Y-up metres (bones, meshes, materials and game data:
+// the positions and vertices; no animations or images, whose copy would cost more than
+// converting the few numbers taken from them).
 #pragma once
 
 #include "core/scene.h"
 #include "exporters/gltf/gltf_document.h"
+#include "exporters/gltf/gltf_json_writer.h"
 #include "exporters/gltf/gltf_writer.h"
 
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 namespace gb::gltf {
@@ -27,6 +32,20 @@ struct Scenes {
   const GltfWriteOptions& options;
 };
 
+// Scene points (model units, the source's axes) to glTF's frame and metres, as
+// core/coordinates.h converts them.
+struct PointChange {
+  glm::mat3 basis{1.0f};
+  double scale = 1.0;
+};
+PointChange point_change(const Scenes& scenes);
+inline glm::vec3 apply(const PointChange& c, const glm::vec3& p) {
+  return glm::vec3(glm::dvec3(c.basis * p) * c.scale);
+}
+
+// Euler rotation of the source turned into a unit quaternion in the glTF frame (the rule of
+// coordinates.md §5, exact, unlike going back to Euler angles near gimbal lock).
+glm::quat gltf_rotation(const glm::vec3& euler, UpAxis source_up);
 // Rotation of `source` turned into the glTF frame with the quaternion rule of
 // coordinates.md §5 (exact, unlike going back to Euler angles near gimbal lock); translation
 // taken from the converted pose.
@@ -44,7 +63,8 @@ int write_skeleton(Document& doc, const Scenes& scenes);
 // The skin over every bone; -1 when there are no bones.
 int write_skin(Document& doc, const Scenes& scenes, int skeleton_root);
 
-// Materials (index == scene material), their textures, images and samplers.
+// Materials (index == scene material), their textures, images and samplers; the images'
+// PNGs are left to encode (gltf_png.h).
 void write_materials(Document& doc, const Scenes& scenes);
 // Skin families as KHR_materials_variants: the root list (variant f = skin family f) and a
 // primitive's mappings; null when `material` is no replaced slot.
@@ -61,8 +81,9 @@ std::vector<int> write_mesh_nodes(Document& doc, const Scenes& scenes,
 // "sequence_index": -1); returns how many were written.
 int write_animations(Document& doc, const Scenes& scenes);
 
-// Everything GameData holds, in the scene's own units and axes.
-Json game_data_extras(const Scene& source);
-Json sequence_extras(const Sequence& sequence, int index, int blend);
+// Everything GameData holds, in the scene's own units and axes: one JSON object.
+void game_data_extras(JsonWriter& w, const Scene& source, double metres_per_unit);
+// The extras members of a sequence (blend -1: not written), in an object the caller opened.
+void sequence_members(JsonWriter& w, const Sequence& sequence, int index, int blend);
 
 } // namespace gb::gltf

@@ -16,11 +16,13 @@
 //  - body parts: every submodel is a root node "<part>/<model>" carrying its mesh (skinned
 //    mesh nodes are kept at the root, where glTF says their transform is meaningless anyway),
 //    extras {"bodygroup", "index", "default"}; submodel 0 is the default;
-//  - materials: baseColorTexture from the image (RGBA PNG; masked: palette index 255 has
-//    alpha 0, alphaMode MASK), additive -> BLEND, fullbright -> KHR_materials_unlit, all flags
-//    in extras; skin families -> KHR_materials_variants;
+//  - materials: baseColorTexture from the image (8-bit images as palette PNGs with their 256
+//    colours, others RGBA; masked: palette index 255 has alpha 0 through tRNS, alphaMode MASK),
+//    additive -> BLEND, fullbright -> KHR_materials_unlit, all flags in extras; skin families
+//    -> KHR_materials_variants;
 //  - animations: one per sequence and blend ("<seq>", or "<seq>_blend<k>" when it blends),
-//    LINEAR, every bone keyed at every frame (time = frame / fps);
+//    LINEAR, every bone keyed at every frame (time = frame / fps), all keys of an animation in
+//    one buffer view;
 //  - extras on the scene: every GameData field with the scene's own values (model units, the
 //    axes scene.h states), so nothing is lost.
 #pragma once

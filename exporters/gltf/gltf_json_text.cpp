@@ -1,0 +1,162 @@
+#include "exporters/gltf/gltf_json_text.h"
+
+#include "exporters/gltf/gltf_json_writer.h"
+
+namespace gb::gltf {
+namespace {
+
+std::string dump(const Json& json) {
+  return json.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+void put_floats(std::string& out, const char* key, const std::vector<float>& values) {
+  out += key;
+  out += '[';
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ',';
+    put_double(out, double(values[i]));
+  }
+  out += ']';
+}
+
+void put_accessor(std::string& out, const Accessor& a) {
+  out += "{\"bufferView\":";
+  put_int(out, a.view);
+  if (a.offset) {
+    out += ",\"byteOffset\":";
+    put_int(out, int64_t(a.offset));
+  }
+  out += ",\"componentType\":";
+  put_int(out, a.component_type);
+  out += ",\"count\":";
+  put_int(out, int64_t(a.count));
+  out += ",\"type\":\"";
+  out += a.type;
+  out += '"';
+  if (!a.min.empty()) {
+    put_floats(out, ",\"min\":", a.min);
+    put_floats(out, ",\"max\":", a.max);
+  }
+  out += '}';
+}
+
+void put_view(std::string& out, const BufferView& v) {
+  out += "{\"buffer\":0,\"byteOffset\":";
+  put_int(out, int64_t(v.offset));
+  out += ",\"byteLength\":";
+  put_int(out, int64_t(v.length));
+  if (v.target) {
+    out += ",\"target\":";
+    put_int(out, v.target);
+  }
+  out += '}';
+}
+
+void put_animation(std::string& out, const AnimationEntry& a) {
+  out += "{\"name\":";
+  put_string(out, a.name);
+  out += ",\"channels\":[";
+  for (size_t i = 0; i < a.channels.size(); ++i) {
+    out += i ? ",{\"sampler\":" : "{\"sampler\":";
+    put_int(out, int64_t(i));
+    out += ",\"target\":{\"node\":";
+    put_int(out, a.channels[i].node);
+    out += ",\"path\":\"";
+    out += a.channels[i].path;
+    out += "\"}}";
+  }
+  out += "],\"samplers\":[";
+  for (size_t i = 0; i < a.channels.size(); ++i) {
+    out += i ? ",{\"input\":" : "{\"input\":";
+    put_int(out, a.channels[i].input);
+    out += ",\"interpolation\":\"LINEAR\",\"output\":";
+    put_int(out, a.channels[i].output);
+    out += '}';
+  }
+  out += ']';
+  if (!a.extras.empty()) {
+    out += ",\"extras\":";
+    out += a.extras;
+  }
+  out += '}';
+}
+
+template <typename T, typename Put>
+void put_list(std::string& out, const char* key, const std::vector<T>& items, Put put) {
+  if (items.empty()) return;
+  if (out.size() > 1) out += ',';
+  out += key;
+  out += '[';
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i) out += ',';
+    put(out, items[i]);
+  }
+  out += ']';
+}
+
+void newline(std::string& out, int depth, int indent) {
+  out += '\n';
+  out.append(size_t(depth * indent), ' ');
+}
+
+} // namespace
+
+std::string document_json(const Document& doc) {
+  std::string out = dump(doc.root);
+  out.pop_back(); // the closing brace; the lists follow the root's own members
+  out.reserve(out.size() + doc.accessors.size() * 96 + doc.views.size() * 64 +
+              doc.animations.size() * 64 * 112);
+  for (const TextMember& member : doc.text_members) {
+    if (out.size() > 1) out += ',';
+    put_string(out, member.key);
+    out += ':';
+    out += member.json;
+  }
+  put_list(out, "\"accessors\":", doc.accessors, put_accessor);
+  put_list(out, "\"bufferViews\":", doc.views, put_view);
+  put_list(out, "\"animations\":", doc.animations, put_animation);
+  out += '}';
+  return out;
+}
+
+std::string indented_json(std::string_view compact, int indent) {
+  std::string out;
+  out.reserve(compact.size() * 2);
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (size_t i = 0; i < compact.size(); ++i) {
+    const char c = compact[i];
+    out += c;
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      const char next = i + 1 < compact.size() ? compact[i + 1] : '\0';
+      if (next == '}' || next == ']') { // empty: "{}" and "[]" stay on one line
+        out += next;
+        ++i;
+      } else {
+        newline(out, ++depth, indent);
+      }
+    } else if (c == ',') {
+      newline(out, depth, indent);
+    } else if (c == ':') {
+      out += ' ';
+    } else if (c == '}' || c == ']') {
+      out.pop_back();
+      newline(out, --depth, indent);
+      out += c;
+    }
+  }
+  return out;
+}
+
+} // namespace gb::gltf
