@@ -70,8 +70,10 @@ std::vector<Texture> sample_textures(const fs::path& corpus) {
 }
 
 void write_png(const gb::Image& rgba, const fs::path& path) {
-  OIIO::ImageBuf buf(OIIO::ImageSpec(rgba.width, rgba.height, 4, OIIO::TypeDesc::UINT8),
-                     const_cast<uint8_t*>(rgba.pixels.data()));
+  OIIO::ImageSpec spec(rgba.width, rgba.height, 4, OIIO::TypeDesc::UINT8);
+  // The texels are unassociated; without this OpenImageIO divides RGB by alpha on writing.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::ImageBuf buf(spec, const_cast<uint8_t*>(rgba.pixels.data()));
   if (!buf.write(path.string())) throw std::runtime_error(path.string() + ": " + buf.geterror());
 }
 
@@ -139,12 +141,27 @@ std::string db_text(double db) {
   return text;
 }
 
-void sample_table(const fs::path& corpus, const fs::path& tmp, int runs) {
+// The corpus has no masked texture: the same ones with a disc (a quarter of the side across
+// the centre) made transparent try the masked path, where ours gives 255 colours to opaque
+// texels and pngquant is free to spend entries on the partial alpha of the disc's rim.
+std::vector<Texture> with_disc_cut_out(std::vector<Texture> textures) {
+  for (Texture& t : textures) {
+    t.label += " (disc cut out)";
+    const double radius = std::min(t.rgba.width, t.rgba.height) / 4.0;
+    for (int y = 0; y < t.rgba.height; ++y)
+      for (int x = 0; x < t.rgba.width; ++x)
+        if (std::hypot(x + 0.5 - t.rgba.width / 2.0, y + 0.5 - t.rgba.height / 2.0) < radius)
+          std::fill_n(&t.rgba.pixels[(size_t(y) * size_t(t.rgba.width) + size_t(x)) * 4], 4, 0);
+  }
+  return textures;
+}
+
+void sample_table(const std::vector<Texture>& textures, const fs::path& tmp, int runs) {
   std::printf("| texture | source | resized | colours | ours dB | pngquant dB | ours - pngquant | "
               "ours ms (cpu) | pngquant ms (cpu) |\n|---|---|---|---|---|---|---|---|---|\n");
   double worst = 1e30;
   std::string worst_label;
-  for (const Texture& t : sample_textures(corpus)) {
+  for (const Texture& t : textures) {
     const gb::Image resized = gb::resize_to_power_of_two(t.rgba);
     const Measure m = measure(resized, tmp, runs);
     const double diff =
@@ -156,7 +173,7 @@ void sample_table(const fs::path& corpus, const fs::path& tmp, int runs) {
                 db_text(m.pngquant_db).c_str(), diff, m.ours.wall_ms, m.ours.cpu_ms,
                 m.pngquant.wall_ms, m.pngquant.cpu_ms);
   }
-  std::printf("\nworst ours - pngquant: %+.2f dB (%s); goal >= -0.30 dB\n", worst,
+  std::printf("\nworst ours - pngquant: %+.2f dB (%s); goal >= -0.30 dB\n\n", worst,
               worst_label.c_str());
 }
 
@@ -176,7 +193,7 @@ void bmp_summary(const fs::path& corpus, const fs::path& tmp, int runs) {
       std::printf("NOT EXACT: %s %s dB\n", fs::relative(file, corpus).c_str(),
                   db_text(m.ours_db).c_str());
   }
-  std::printf("\n8-bit BMPs of hl-sources (at their own size): %d; exact: ours %d, pngquant %d; "
+  std::printf("8-bit BMPs of hl-sources (at their own size): %d; exact: ours %d, pngquant %d; "
               "total ms (cpu): ours %.0f (%.0f), pngquant %.0f (%.0f)\n",
               count, ours_exact, pngquant_exact, ours.wall_ms, ours.cpu_ms, pngquant.wall_ms,
               pngquant.cpu_ms);
@@ -193,7 +210,9 @@ int main(int argc, char** argv) {
   const int runs = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
   try {
     fs::create_directories(tmp);
-    sample_table(corpus, tmp, runs);
+    const std::vector<Texture> textures = sample_textures(corpus);
+    sample_table(textures, tmp, runs);
+    sample_table(with_disc_cut_out(textures), tmp, runs);
     bmp_summary(corpus, tmp, runs);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "palette_bench: %s\n", e.what());

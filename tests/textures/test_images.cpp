@@ -44,7 +44,10 @@ Texel texel_at(const Image& rgba, int x, int y) {
 Image read_rgba(const std::filesystem::path& path) {
   // ImageInput rather than ImageBuf: ImageBuf goes through OpenImageIO's image cache, which
   // can hand back an older version of a file rewritten under the same name (bench/palette).
-  auto input = OIIO::ImageInput::open(path.string());
+  // Unassociated: the file's own RGB, not premultiplied by alpha as OpenImageIO would.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(path.string(), &config);
   if (!input) throw std::runtime_error(path.string() + ": " + OIIO::geterror());
   const OIIO::ImageSpec spec = input->spec();
   const int channels = spec.nchannels;
