@@ -74,25 +74,34 @@ struct Made {
   std::string report;
 };
 
+// The Rgba8 texture an output quantises: the source resized and multiplied by its factor,
+// or a base-colour texture. `from` gets how the report names it.
+Image texture_to_quantize(const Scene& scene, const Output& output, int max_size,
+                          std::string* from) {
+  if (output.source < 0) {
+    Image rgba = base_color_image(output.factor, scene.materials[size_t(output.material)].name);
+    *from = rgba.name + " (base colour) " + size_text(rgba);
+    return rgba;
+  }
+  const Image& source = scene.images[size_t(output.source)];
+  *from = source.name + " " + size_text(source);
+  Image rgba = resize_to_power_of_two(source, max_size);
+  if (output.factor != glm::vec4(1.0f)) rgba = multiply_base_color(rgba, output.factor);
+  return rgba;
+}
+
 Made make_output(const Scene& scene, const Output& output, int copy,
                  const TextureOptions& options) {
   if (output.source >= 0 && scene.images[size_t(output.source)].format == PixelFormat::Indexed8) {
     const Image& kept = scene.images[size_t(output.source)];
     return {kept, false, false, kept.name + " " + size_text(kept) + ", 8-bit, kept"};
   }
-  Image rgba = output.source >= 0
-                   ? resize_to_power_of_two(scene.images[size_t(output.source)], options.max_size)
-                   : base_color_image(output.factor, scene.materials[size_t(output.material)].name);
-  const std::string from = output.source >= 0 ? scene.images[size_t(output.source)].name + " " +
-                                                    size_text(scene.images[size_t(output.source)])
-                                              : rgba.name + " (base colour) " + size_text(rgba);
-  if (output.source >= 0 && output.factor != glm::vec4(1.0f))
-    rgba = multiply_base_color(rgba, output.factor);
+  std::string line;
+  Image rgba = texture_to_quantize(scene, output, options.max_size, &line);
   if (copy > 1) rgba.name = copy_name(rgba.name, copy);
   PaletteResult indexed = quantize_to_palette(rgba, options.palette);
-  std::string line = from + " -> " + size_text(indexed.image) + ", " +
-                     std::to_string(indexed.colors) +
-                     (indexed.colors == 1 ? " colour" : " colours");
+  line += " -> " + size_text(indexed.image) + ", " + std::to_string(indexed.colors) +
+          (indexed.colors == 1 ? " colour" : " colours");
   if (indexed.masked) line += ", masked";
   if (copy > 1) line += ", as " + rgba.name;
   return {std::move(indexed.image), true, indexed.masked, line};

@@ -115,6 +115,9 @@ TEST(SceneTextures, EveryMaterialEndsIndexed) {
   EXPECT_EQ(scene.images[size_t(scene.materials[3].image)], f.indexed);
   EXPECT_EQ(scene.materials[3].flags, uint32_t(kChrome));
   EXPECT_EQ(report[2], "skin.bmp 20x12, 8-bit, kept");
+  EXPECT_EQ(report[3], "leaf.png 16x16 -> 16x16, 2 colours, masked");
+  EXPECT_EQ(report[4], "paint (base colour) 8x8 -> 8x8, 1 colour");
+  EXPECT_NE(report[1].find(", as grad_2.png"), std::string::npos) << report[1];
 }
 
 TEST(SceneTextures, FactorsAreMultipliedIntoTexels) {
