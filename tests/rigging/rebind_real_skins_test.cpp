@@ -1,5 +1,6 @@
-// Real skins (corpus glTF, converted to Half-Life units as the pipeline does): helper bones
-// cut the heaviest-weight error by at least half (issue #5) and the bind pose stays put.
+// Real skins (corpus glTF and the Blender-made fixture character, converted to Half-Life units
+// as the pipeline does): helper bones cut the heaviest-weight error by at least half (issue #5)
+// and the bind pose stays put.
 #include "core/coordinates.h"
 #include "core/rigging/rigid_rebind.h"
 #include "importers/gltf/gltf_reader.h"
@@ -19,15 +20,19 @@ Scene load_in_hl_units(const std::filesystem::path& file) {
   return scene;
 }
 
+int find_animation(const Scene& scene, const std::string& name) {
+  for (size_t a = 0; a < scene.animations.size(); ++a)
+    if (scene.animations[a].name == name) return int(a);
+  return -1;
+}
+
 // Helpers' mean error is at most `fraction` of the heaviest weight's (issue #5 asks for 0.5).
 void expect_helpers_cut_error(const std::filesystem::path& file, double fraction,
                               float step = 0.25f) {
   Scene scene = load_in_hl_units(file);
   const Scene before = scene;
   ASSERT_FALSE(scene.animations.empty());
-  RebindOptions options;
-  options.helper_step = step;
-  const RebindReport report = rebind_rigidly(scene, options);
+  const RebindReport report = rebind_rigidly(scene, {.helper_step = step});
   std::printf(
       "%s, step %.3f: max-weight mean %.4f max %.4f, helpers mean %.4f max %.4f (%d helpers)\n",
       file.filename().c_str(), double(step), report.max_weight.mean, report.max_weight.max,
@@ -46,14 +51,18 @@ void expect_bind_pose_unchanged(const std::filesystem::path& file) {
   const int bind = add_bind_pose_animation(scene);
   const RebindReport report = rebind_rigidly(scene, RebindOptions{});
   ASSERT_GT(report.helper_bones, 0);
-  EXPECT_LT(max_rigid_displacement(scene, bind), 0.01f);
+  const float moved = max_rigid_displacement(scene, bind);
+  std::printf("%s: at the bind pose vertices move at most %.6f units\n", file.filename().c_str(),
+              double(moved));
+  EXPECT_LT(moved, 0.01f);
 }
 
 // CesiumMan does NOT reach issue #5's goal at the default step: measured 0.0659 against the
-// heaviest weight's 0.1197 (45% less, not 50%; 60 helpers). Half its vertices have three or
-// four influences, which a blend of two joints cannot follow, and a 0.25 step leaves coarse
-// groups. At step 0.125 it does (0.0537, 55% less, the 109 bones the budget allows). Both are
-// asserted as measured, with a little room; see bench/rebind/README.md.
+// heaviest weight's 0.1197 (45% less, not 50%; 60 helpers). Two vertices in five have three or
+// four influences, which a blend of two joints cannot follow (they carry about 70% of what is
+// left), and a 0.25 step leaves coarse groups. At step 0.125 it does (0.0537, 55% less, with
+// the 109 bones the budget allows). Both are asserted as measured, with a little room; see
+// bench/rebind/README.md.
 TEST(RiggingCorpus, CesiumManHelpersCutTheErrorBy40PercentAtTheDefaultStep) {
   GB_REQUIRE_CORPUS(corpus);
   expect_helpers_cut_error(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf", 0.6);
@@ -77,6 +86,29 @@ TEST(RiggingCorpus, CesiumManBindPoseUnchanged) {
 TEST(RiggingCorpus, FoxBindPoseUnchanged) {
   GB_REQUIRE_CORPUS(corpus);
   expect_bind_pose_unchanged(corpus / "gltf/Fox/Fox.glb");
+}
+
+// The Blender fixture's walk (fixtures/blender): measured over the walk alone, as the bench.
+TEST(RiggingFixture, CharacterWalkHelpersHalveTheError) {
+  const auto file = source_dir() / "fixtures/blender/character.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not there";
+  Scene helpers = load_in_hl_units(file), max_weight = helpers;
+  const int walk = find_animation(helpers, "walk");
+  ASSERT_GE(walk, 0);
+  rebind_rigidly(max_weight, {.method = RebindMethod::MaxWeight});
+  const RebindReport report = rebind_rigidly(helpers, {});
+  const SkinningError baseline = rigid_binding_error(max_weight, {walk});
+  const SkinningError result = rigid_binding_error(helpers, {walk});
+  std::printf("character.glb walk: max-weight mean %.4f, helpers mean %.4f (%d helpers)\n",
+              baseline.mean, result.mean, report.helper_bones);
+  EXPECT_GT(baseline.mean, 0.0);
+  EXPECT_LE(result.mean, 0.5 * baseline.mean);
+}
+
+TEST(RiggingFixture, CharacterBindPoseUnchanged) {
+  const auto file = source_dir() / "fixtures/blender/character.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not there";
+  expect_bind_pose_unchanged(file);
 }
 
 } // namespace
