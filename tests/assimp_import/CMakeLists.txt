@@ -1,12 +1,14 @@
 # Assimp importer (OBJ/FBX/DAE) and OpenImageIO image reader.
-find_package(assimp CONFIG REQUIRED)
+# libassimp without its CMake target's direct libdraco (importers/assimp/CMakeLists.txt says why).
+find_library(GOLDBRIDGE_ASSIMP_LIBRARY NAMES assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 set(assimp_import_libs goldbridge_import_assimp goldbridge_import_image goldbridge_core
-  assimp::assimp PkgConfig::OpenImageIO)
+  ${GOLDBRIDGE_ASSIMP_LIBRARY} PkgConfig::OpenImageIO)
 set(assimp_import_sources
   assimp_import_corpus_test.cpp
+  assimp_import_formats_test.cpp
   assimp_import_frame_test.cpp
   assimp_import_memory_test.cpp
   assimp_import_skinning_test.cpp
@@ -17,5 +19,10 @@ set(assimp_import_sources
 if(TARGET goldbridge_import_gltf)
   list(APPEND assimp_import_sources assimp_import_versus_gltf_test.cpp)
   list(APPEND assimp_import_libs goldbridge_import_gltf)
+endif()
+# Assimp's raw texels against our own MDL reader's palettised textures.
+if(TARGET goldbridge_import_mdl)
+  list(APPEND assimp_import_sources assimp_import_versus_mdl_test.cpp)
+  list(APPEND assimp_import_libs goldbridge_import_mdl)
 endif()
 gb_add_test(NAME test_assimp_import SOURCES ${assimp_import_sources} LIBS ${assimp_import_libs})

@@ -60,6 +60,18 @@ TEST(AssimpImportMemory, ExternalFilesAreNotLookedUp) {
   EXPECT_NE(warnings[0].find("stone.png"), std::string::npos) << warnings[0];
 }
 
+TEST(AssimpImportMemory, MaterialNamesAreUniqueIgnoringCase) {
+  // Materials are matched ignoring case downstream (find_material): "stone" after "Stone" is
+  // renamed.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                          "usemtl Stone\nf 1 2 3\nusemtl stone\nf 2 4 3\n";
+  const Scene scene = parse_assimp(bytes_of(obj), "names.obj");
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_EQ(scene.materials[0].name, "Stone");
+  EXPECT_EQ(scene.materials[1].name, "stone_2");
+  EXPECT_NE(scene.meshes[0].triangles[0].material, scene.meshes[0].triangles[1].material);
+}
+
 void expect_clean_error(const std::string& bytes, const std::string& name) {
   try {
     parse_assimp(bytes_of(bytes), name);

@@ -9,6 +9,7 @@
 #include "tests/support/test_support.h"
 
 #include <algorithm>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -42,13 +43,15 @@ const Animation* named(const Scene& scene, const std::string& suffix) {
   return nullptr;
 }
 
-TEST(AssimpImportVersusGltf, SameSkeletonAtRest) {
+// At bind: Blender's FBX writes the armature's current pose as the nodes' transforms (the
+// rest pose is only in the skin's bind matrices), its glTF the rest pose; the bind poses agree.
+TEST(AssimpImportVersusGltf, SameSkeletonAtBind) {
   Pair p;
   if (!load_pair(p)) GTEST_SKIP() << "fixtures/blender not made";
   ASSERT_EQ(p.fbx.bones.size(), 17u);
   ASSERT_EQ(p.gltf.bones.size(), 17u);
-  const auto fbx_world = rest_world_matrices(p.fbx.bones);
-  const auto gltf_world = rest_world_matrices(p.gltf.bones);
+  const auto fbx_world = world_matrices(p.fbx.bones, p.fbx.meshes.at(0).bind_pose);
+  const auto gltf_world = world_matrices(p.gltf.bones, p.gltf.meshes.at(0).bind_pose);
   for (size_t b = 0; b < p.fbx.bones.size(); ++b) {
     const Bone& bone = p.fbx.bones[b];
     SCOPED_TRACE(bone.name);
@@ -89,7 +92,16 @@ TEST(AssimpImportVersusGltf, SameGeometryUvAndTexture) {
     }
 }
 
-TEST(AssimpImportVersusGltf, SameWalkFrameByFrame) {
+std::vector<BonePose> frame_of(const Animation& a, int f) {
+  return {a.poses.begin() + f * a.bone_count, a.poses.begin() + (f + 1) * a.bone_count};
+}
+
+// Blender's FBX bake keeps curves only where walk moves something; an FBX channel without a
+// curve takes the node's transform, which Blender writes from the armature's pose at export
+// time, not from its rest pose (the glTF holds every channel). So the torso chain above the
+// hips (chest and what hangs from it) legitimately differs; the hips, spine and legs, keyed in
+// both, must agree frame by frame, and so must every vertex they alone move.
+TEST(AssimpImportVersusGltf, SameWalkWhereBothFilesKeyIt) {
   Pair p;
   if (!load_pair(p)) GTEST_SKIP() << "fixtures/blender not made";
   const Animation* fbx = named(p.fbx, "walk");
@@ -97,22 +109,34 @@ TEST(AssimpImportVersusGltf, SameWalkFrameByFrame) {
   ASSERT_TRUE(fbx && gltf);
   ASSERT_EQ(fbx->frame_count(), 25); // 0 .. 24 at 24 fps
   ASSERT_EQ(gltf->frame_count(), 25);
-  double worst = 0.0;
-  for (int f = 0; f < fbx->frame_count(); f += 3) {
-    const auto a = posed_corners(p.fbx, fbx, f);
-    const auto b = posed_corners(p.gltf, gltf, f);
-    worst = std::max({worst, farthest_nearest(a, b), farthest_nearest(b, a)});
+  const std::set<std::string> keyed = {"hips",   "spine",      "upperleg_L", "lowerleg_L",
+                                       "foot_L", "upperleg_R", "lowerleg_R", "foot_R"};
+  std::set<int> keyed_bones;
+  for (const std::string& name : keyed) keyed_bones.insert(find_bone(p.fbx, name));
+  for (int f = 0; f < fbx->frame_count(); ++f) {
+    SCOPED_TRACE(f);
+    const auto wf = world_matrices(p.fbx.bones, frame_of(*fbx, f));
+    const auto wg = world_matrices(p.gltf.bones, frame_of(*gltf, f));
+    for (const std::string& name : keyed) {
+      const size_t a = size_t(find_bone(p.fbx, name)), b = size_t(find_bone(p.gltf, name));
+      EXPECT_LT(glm::distance(glm::vec3(wf[a][3]), glm::vec3(wg[b][3])), 1e-5f) << name;
+      EXPECT_LT(glm::distance(glm::vec3(wf[a][1]), glm::vec3(wg[b][1])), 1e-4f) << name;
+    }
+    if (f % 6 != 0) continue;
+    std::vector<glm::vec3> lower;
+    const Mesh& mesh = p.fbx.meshes.at(0);
+    for (const Triangle& t : mesh.triangles)
+      for (const Vertex& v : t.corners)
+        if (std::all_of(v.weights.begin(), v.weights.end(),
+                        [&](const BoneWeight& w) { return keyed_bones.count(w.bone) > 0; }))
+          lower.push_back(pose_vertex(p.fbx, mesh, v, fbx, f));
+    EXPECT_GT(lower.size(), 1000u);
+    EXPECT_LT(farthest_nearest(lower, posed_corners(p.gltf, gltf, f)), 1e-4);
   }
-  // Blender simplifies FBX curves (bake_anim_simplify_factor 1) and keeps Euler angles; the
-  // glTF holds every frame as quaternions. What is left is the simplification's error.
-  EXPECT_LT(worst, 2e-3) << worst;
-  // The hips travel 1.2 m towards +Z over the cycle.
+  // The hips travel 1.2 m towards +Z (the character's front) over the cycle.
   const int hips = find_bone(p.fbx, "hips");
-  ASSERT_GE(hips, 0);
-  const auto first = world_matrices(
-      p.fbx.bones, std::vector<BonePose>(fbx->poses.begin(), fbx->poses.begin() + fbx->bone_count));
-  const auto last = world_matrices(
-      p.fbx.bones, std::vector<BonePose>(fbx->poses.end() - fbx->bone_count, fbx->poses.end()));
+  const auto first = world_matrices(p.fbx.bones, frame_of(*fbx, 0));
+  const auto last = world_matrices(p.fbx.bones, frame_of(*fbx, fbx->frame_count() - 1));
   EXPECT_NEAR(last[size_t(hips)][3].z - first[size_t(hips)][3].z, 1.2f, 1e-3f);
 }
 
