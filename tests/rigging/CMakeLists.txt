@@ -1,4 +1,4 @@
-set(rigging_test_sources rig_test_scenes.cpp rebind_budget_test.cpp rebind_test.cpp skinning_test.cpp)
+set(rigging_test_sources rig_test_scenes.cpp rebind_budget_test.cpp rebind_scenes_test.cpp rebind_test.cpp skinning_test.cpp)
 set(rigging_test_libs goldbridge_core_rigging)
 # Real skins come from the corpus glTF files.
 if(TARGET goldbridge_import_gltf)

@@ -60,22 +60,24 @@ Scene make_bend_scene(const BendOptions& options) {
   return scene;
 }
 
-int add_bind_pose_animation(Scene& scene) {
+int add_bind_pose_animation(Scene& scene, int mesh) {
   Animation bind;
   bind.name = "bind";
   bind.bone_count = int(scene.bones.size());
   bind.bone_present.assign(scene.bones.size(), 1);
-  bind.poses = scene.meshes.at(0).bind_pose;
+  bind.poses = scene.meshes.at(size_t(mesh)).bind_pose;
   scene.animations.push_back(bind);
   return int(scene.animations.size() - 1);
 }
 
-float max_rigid_displacement(const Scene& scene, int animation) {
+float max_rigid_displacement(const Scene& scene, int animation, int only_mesh) {
   const Animation& a = scene.animations.at(size_t(animation));
   std::vector<BonePose> pose(a.poses.begin(), a.poses.begin() + a.bone_count);
   const std::vector<glm::mat4> world = world_matrices(scene.bones, pose);
   float worst = 0.0f;
-  for (const Mesh& mesh : scene.meshes) {
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    if (only_mesh >= 0 && size_t(only_mesh) != m) continue;
+    const Mesh& mesh = scene.meshes[m];
     const std::vector<glm::mat4> bind = world_matrices(scene.bones, mesh.bind_pose);
     for (const Triangle& t : mesh.triangles)
       for (const Vertex& v : t.corners) {

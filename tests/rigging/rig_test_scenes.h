@@ -18,14 +18,14 @@ struct BendOptions {
 };
 Scene make_bend_scene(const BendOptions& options = {});
 
-// Appends an animation "bind" with one frame holding mesh 0's bind pose for every bone (all
-// present) and returns its index.
-int add_bind_pose_animation(Scene& scene);
+// Appends an animation "bind" with one frame holding mesh `mesh`'s bind pose for every bone
+// (all present) and returns its index.
+int add_bind_pose_animation(Scene& scene, int mesh = 0);
 
 // Largest distance between a skinned corner's bind position and where its rigid binding puts
 // it at frame 0 of `animation` (bones world matrices from the animation, bind matrices from
-// each mesh's bind_pose).
-float max_rigid_displacement(const Scene& scene, int animation);
+// each mesh's bind_pose), over mesh `only_mesh` or, when -1, every mesh.
+float max_rigid_displacement(const Scene& scene, int animation, int only_mesh = -1);
 
 // Squared distance between `vertex` (of `mesh`) bound rigidly to `bone` and its linear blend
 // skinning, summed over the rest pose and every animation frame (written apart from the
