@@ -12,7 +12,10 @@
 //    ancestors below Assimp's root, a bone. Transforms above the top bones fold into the
 //    roots. Bone poses are rigid: each bone keeps its model-space position and orientation,
 //    scale is dropped (once-per-file warning) so that vertices keep their place relative to
-//    every bone even under Blender's and Maya's 100x armature scales.
+//    every bone even under Blender's and Maya's 100x armature scales. Bone::rest comes from
+//    the node transforms, which in an FBX are the scene's pose when it was saved (Blender
+//    writes the armature's current pose); the skin's rest is Mesh::bind_pose. FBX pivots are
+//    collapsed into the nodes (no "$AssimpFbx$" helper bones).
 //  - meshes: one scene Mesh per node that carries meshes, vertices in model space: skinned
 //    ones at the bind pose (Mesh::bind_pose from the mesh node's world times the inverse
 //    aiBone::mOffsetMatrix), unskinned ones baked with the node's rest world and bound with
@@ -26,8 +29,10 @@
 //  - animations: each aiAnimation sampled at options.fps from its first to its last key (25
 //    ticks per second when the file says 0). Channels on nodes that move no bone are ignored
 //    with a warning.
-// Dropped with one warning each: blend shapes, morph and mesh animations, node scale.
-// Errors (Assimp's own message, no meshes, damaged references) are gb::Error naming the file.
+// Dropped with one warning each: blend shapes, morph and mesh animations, node scale, vertex
+// colours. UTF-16 text (OBJ, MTL with a byte order mark) is read as UTF-8.
+// Errors (Assimp's own message, e.g. for FBX older than 2011; no meshes; damaged references)
+// are gb::Error naming the file.
 #pragma once
 
 #include "core/scene.h"
