@@ -7,9 +7,6 @@
 #include "core/rigging/helper_selection.h"
 #include "core/rigging/skin_samples.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace gb {
 namespace {
 

@@ -1,6 +1,13 @@
-set(rigging_test_sources rig_test_scenes.cpp rebind_budget_test.cpp rebind_scenes_test.cpp rebind_test.cpp skinning_test.cpp)
+set(rigging_test_sources
+  helper_name_test.cpp
+  rebind_budget_test.cpp
+  rebind_scenes_test.cpp
+  rebind_test.cpp
+  rig_test_scenes.cpp
+  skinning_test.cpp
+)
 set(rigging_test_libs goldbridge_core_rigging)
-# Real skins come from the corpus glTF files.
+# Real skins come from glTF files: the corpus and fixtures/blender.
 if(TARGET goldbridge_import_gltf)
   list(APPEND rigging_test_sources rebind_real_skins_test.cpp)
   list(APPEND rigging_test_libs goldbridge_import_gltf)

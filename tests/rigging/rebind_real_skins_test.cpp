@@ -59,7 +59,7 @@ void expect_bind_pose_unchanged(const std::filesystem::path& file) {
 
 // CesiumMan does NOT reach issue #5's goal at the default step: measured 0.0659 against the
 // heaviest weight's 0.1197 (45% less, not 50%; 60 helpers). Two vertices in five have three or
-// four influences, which a blend of two joints cannot follow (they carry about 70% of what is
+// four influences, which a blend of two joints cannot follow (they carry about 80% of what is
 // left), and a 0.25 step leaves coarse groups. At step 0.125 it does (0.0537, 55% less, with
 // the 109 bones the budget allows). Both are asserted as measured, with a little room; see
 // bench/rebind/README.md.
