@@ -158,20 +158,23 @@ std::vector<Texture> with_disc_cut_out(std::vector<Texture> textures) {
 
 void sample_table(const std::vector<Texture>& textures, const fs::path& tmp, int runs) {
   std::printf("| texture | source | resized | colours | ours dB | pngquant dB | ours - pngquant | "
-              "ours ms (cpu) | pngquant ms (cpu) |\n|---|---|---|---|---|---|---|---|---|\n");
+              "ours ms (cpu) | pngquant ms (cpu) | resize ms (cpu) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   double worst = 1e30;
   std::string worst_label;
   for (const Texture& t : textures) {
-    const gb::Image resized = gb::resize_to_power_of_two(t.rgba);
+    gb::Image resized;
+    const Times resize = best_of(runs, [&] { resized = gb::resize_to_power_of_two(t.rgba); });
     const Measure m = measure(resized, tmp, runs);
     const double diff =
         std::isinf(m.ours_db) && std::isinf(m.pngquant_db) ? 0.0 : m.ours_db - m.pngquant_db;
     if (diff < worst) worst = diff, worst_label = t.label;
-    std::printf("| %s | %dx%d | %dx%d | %d%s | %s | %s | %+.2f | %.0f (%.0f) | %.0f (%.0f) |\n",
+    std::printf("| %s | %dx%d | %dx%d | %d%s | %s | %s | %+.2f | %.0f (%.0f) | %.0f (%.0f) | %.0f "
+                "(%.0f) |\n",
                 t.label.c_str(), t.rgba.width, t.rgba.height, resized.width, resized.height,
                 m.colors, m.masked ? " masked" : "", db_text(m.ours_db).c_str(),
                 db_text(m.pngquant_db).c_str(), diff, m.ours.wall_ms, m.ours.cpu_ms,
-                m.pngquant.wall_ms, m.pngquant.cpu_ms);
+                m.pngquant.wall_ms, m.pngquant.cpu_ms, resize.wall_ms, resize.cpu_ms);
   }
   std::printf("\nworst ours - pngquant: %+.2f dB (%s); goal >= -0.30 dB\n\n", worst,
               worst_label.c_str());

@@ -15,6 +15,7 @@ add_library(goldbridge_core_textures STATIC
   palette.cpp
   palette_exact.cpp
   palette_liq.cpp
+  resample.cpp
   resize.cpp
   scene_textures.cpp
   srgb.cpp

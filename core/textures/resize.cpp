@@ -1,15 +1,12 @@
 #include "core/textures/resize.h"
 
-#include "core/error.h"
+#include "core/textures/resample.h"
 #include "core/textures/srgb.h"
 #include "core/textures/texture_checks.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 namespace gb {
 namespace {
@@ -65,17 +62,8 @@ Image resize_to_power_of_two(const Image& rgba, int max_size) {
   const int height = power_of_two_size(rgba.height, max_size);
   if (width == rgba.width && height == rgba.height) return rgba;
 
-  std::vector<float> source = premultiplied_linear(rgba);
-  const OIIO::ImageBuf src(OIIO::ImageSpec(rgba.width, rgba.height, 4, OIIO::TypeDesc::FLOAT),
-                           source.data());
-  OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::FLOAT));
-  // One thread: conversions already run one file per core (batch -j), and a single thread
-  // cannot make the result depend on the machine.
-  if (!OIIO::ImageBufAlgo::resize(dst, src, "", 0.0f, {}, 1))
-    fail_in_file(rgba.name, "resizing to " + std::to_string(width) + "x" + std::to_string(height) +
-                                " failed: " + dst.geterror());
-  std::vector<float> resized(size_t(width) * size_t(height) * 4);
-  dst.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, resized.data());
+  const std::vector<float> resized =
+      resample_rgba(premultiplied_linear(rgba), rgba.width, rgba.height, width, height);
 
   Image out = rgba;
   out.width = width;

@@ -15,11 +15,11 @@ namespace gb {
 int power_of_two_size(int size, int max_size);
 
 // Rgba8 -> Rgba8 of power_of_two_size(width), power_of_two_size(height). Filtered in linear
-// light (sRGB decoded, resized with OpenImageIO's default filters: lanczos3 when shrinking,
-// blackman-harris when growing, re-encoded) with premultiplied alpha, so that transparent
-// texels lend no colour (no dark fringes). Texels whose alpha rounds to 0 come out 0,0,0,0.
-// An image already at its target size is returned unchanged. Throws gb::Error naming the
-// image when it is not Rgba8 or its pixel count does not match its size.
+// light (sRGB decoded, resampled one axis at a time with lanczos3 when shrinking and
+// catmull-rom when growing, see resample.h, re-encoded) with premultiplied alpha, so that
+// transparent texels lend no colour (no dark fringes). Texels whose alpha rounds to 0 come
+// out 0,0,0,0. An image already at its target size is returned unchanged. Throws gb::Error
+// naming the image when it is not Rgba8 or its pixel count does not match its size.
 Image resize_to_power_of_two(const Image& rgba, int max_size = 512);
 
 } // namespace gb
