@@ -3,15 +3,21 @@
 #include "cli/load_scene.h"
 #include "core/error.h"
 #include "core/linear_movement.h"
+#include "core/to_goldsrc/prepare.h"
 #include "exporters/gltf/gltf_writer.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
+#include "importers/qc/qc_fragment.h"
+
+#include <cstdio>
 
 namespace gb::cli {
 
 namespace fs = std::filesystem;
 
-static void write_qc_output(Scene scene, const fs::path& qc, bool lossless) {
+namespace {
+
+void write_qc_output(Scene scene, const fs::path& qc, bool lossless) {
   // Compiled walks had their travel extracted; sources must travel again so that the
   // compiler's LX/LY/LZ extraction finds the same linear movement.
   restore_linear_movement(scene);
@@ -21,23 +27,74 @@ static void write_qc_output(Scene scene, const fs::path& qc, bool lossless) {
   write_qc_project(scene, qc, options);
 }
 
-void run_convert(const ConvertRequest& request) {
+fs::path output_path(const ConvertRequest& request, std::string* kind) {
   const std::string out_ext = extension_of(request.output);
-  if (out_ext != ".glb" && out_ext != ".gltf" && out_ext != ".qc" && out_ext != ".mdl")
-    fail_in_file(request.output.string(),
-                 "unsupported output type '" + out_ext + "' (use .glb, .gltf, .qc or .mdl)");
-  Scene scene = load_scene(request.input);
-  if (out_ext == ".glb" || out_ext == ".gltf") {
+  if (request.to.empty()) {
+    *kind = out_ext.empty() ? "" : out_ext.substr(1);
+    if (*kind != "glb" && *kind != "gltf" && *kind != "qc" && *kind != "mdl")
+      fail_in_file(request.output.string(), "unsupported output type '" + out_ext +
+                                                "' (use .glb, .gltf, .qc or .mdl, or --to)");
+    return request.output;
+  }
+  *kind = request.to;
+  if (out_ext == "." + request.to) return request.output;
+  return request.output / (request.input.stem().string() + "." + request.to);
+}
+
+fs::path fragment_path(const ConvertRequest& request) {
+  if (!request.qc_fragment.empty()) return request.qc_fragment;
+  fs::path beside = request.input;
+  beside.replace_extension(".qci");
+  std::error_code ec;
+  return fs::is_regular_file(beside, ec) ? beside : fs::path();
+}
+
+// glTF / FBX / OBJ scene -> what the compiler and the engine accept.
+void prepare_modern_scene(Scene& scene, const ConvertRequest& request,
+                          std::vector<std::string>& messages) {
+  GoldsrcOptions options;
+  options.source = request.input.string();
+  options.max_bones = request.max_bones;
+  options.rebind.method = parse_rebind_method(request.rebind);
+  options.rebind.helper_step = request.helper_step;
+  options.textures.max_size = request.max_texture;
+  GoldsrcReport report = prepare_for_goldsrc(scene, options);
+  for (std::string& line : report.lines) messages.push_back(request.input.string() + ": " + line);
+  const fs::path fragment = fragment_path(request);
+  if (!fragment.empty()) {
+    apply_qc_fragment(scene, fragment);
+    messages.push_back(request.input.string() + ": applied " + fragment.string());
+  }
+}
+
+} // namespace
+
+fs::path run_convert(const ConvertRequest& request) {
+  std::string kind;
+  const fs::path output = output_path(request, &kind);
+  std::vector<std::string> local_messages;
+  std::vector<std::string>& messages = request.messages ? *request.messages : local_messages;
+  LoadOptions load;
+  load.metres_per_unit = request.scale;
+  load.fps = request.fps;
+  Scene scene = load_scene(request.input, load);
+  if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
+    prepare_modern_scene(scene, request, messages);
+  if (kind == "glb" || kind == "gltf") {
     GltfWriteOptions options;
     options.scale = request.scale;
-    write_gltf(scene, request.output, options);
-  } else if (out_ext == ".qc") {
-    write_qc_output(std::move(scene), request.output, request.lossless);
+    write_gltf(scene, output, options);
+  } else if (kind == "qc") {
+    write_qc_output(std::move(scene), output, request.lossless);
   } else {
     CompileOptions options;
     options.source_name = request.input.string();
-    write_model_files(serialize_model(compile_model(scene, options)), request.output);
+    if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
+    write_model_files(serialize_model(compile_model(scene, options)), output);
   }
+  if (!request.messages)
+    for (const std::string& line : local_messages) std::printf("%s\n", line.c_str());
+  return output;
 }
 
 fs::path run_decompile(const fs::path& model, const fs::path& out_dir, bool lossless) {

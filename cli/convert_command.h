@@ -2,19 +2,34 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace gb::cli {
 
 struct ConvertRequest {
   std::filesystem::path input;
   std::filesystem::path output;
-  double scale = 0.0254; // metres per Half-Life unit, for glTF output
+  std::string to;        // "mdl", "qc", "glb", "gltf"; empty = by the extension of `output`
+  double scale = 0.0254; // metres per Half-Life unit, both ways
   bool lossless = false; // SMD floats that read back bit-exact
+  // glTF / FBX / OBJ -> Half-Life (see core/to_goldsrc/prepare.h)
+  float fps = 30.0f;
+  std::string rebind = "helpers"; // max-weight | min-error | helpers
+  float helper_step = 0.25f;
+  int max_texture = 512;
+  int max_bones = 127;
+  // QC commands applied to the converted model ($sequence options, events, attachments...);
+  // empty = <input stem>.qci beside the input when it exists.
+  std::filesystem::path qc_fragment;
+  std::vector<std::string>* messages = nullptr; // what was changed; nullptr = printed
 };
 
-// The output kind follows the extension of `output`: .glb / .gltf (glTF 2.0), .qc (a QC
-// project: QC + SMDs + BMPs beside it), .mdl (compiled model). Throws gb::Error.
-void run_convert(const ConvertRequest& request);
+// The output kind is `to`, else the extension of `output`: .glb / .gltf (glTF 2.0), .qc (a QC
+// project: QC + SMDs + BMPs beside it), .mdl (compiled model). With `to` set and an output
+// without that extension, `output` is a folder and the file is <input stem>.<kind> in it.
+// Returns the main file written. Throws gb::Error.
+std::filesystem::path run_convert(const ConvertRequest& request);
 
 // MODEL.mdl -> OUTDIR/<model>.qc with its reference and animation SMDs and 8-bit BMPs, laid out
 // so that `goldbridge compile OUTDIR/<model>.qc` gives back an equivalent model. Returns the QC.

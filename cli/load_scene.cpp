@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/file_source.h"
 #include "core/strings.h"
+#include "importers/assimp/assimp_reader.h"
 #include "importers/bmp/bmp_reader.h"
 #include "importers/gltf/gltf_reader.h"
 #include "importers/mdl/mdl_reader.h"
@@ -35,22 +36,41 @@ static Scene scene_of_model(const std::filesystem::path& path) {
   return scene;
 }
 
-// glTF comes in Y-up metres; everything downstream works in Half-Life units (Z up, inches).
-static Scene scene_of_gltf(const std::filesystem::path& path) {
-  Scene scene = read_gltf(path);
-  convert_coordinates(scene, CoordinateSystem{UpAxis::Z, 0.0254});
+// glTF, FBX and OBJ come in Y-up metres; everything downstream works in Half-Life units (Z up,
+// inches by default).
+static Scene in_half_life_units(Scene scene, const LoadOptions& options) {
+  convert_coordinates(scene, CoordinateSystem{UpAxis::Z, options.metres_per_unit});
   return scene;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+static bool is_assimp_format(const std::string& ext) {
+  return ext == ".obj" || ext == ".fbx" || ext == ".dae";
+}
+
+bool is_modern_format(const std::filesystem::path& path) {
+  const std::string ext = extension_of(path);
+  return ext == ".glb" || ext == ".gltf" || is_assimp_format(ext);
+}
+
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string ext = extension_of(path);
   if (ext == ".smd") return read_smd(path);
   if (ext == ".qc") return read_qc(path);
   if (ext == ".bmp") return scene_of_image(path);
   if (ext == ".mdl") return scene_of_model(path);
-  if (ext == ".glb" || ext == ".gltf") return scene_of_gltf(path);
-  fail_in_file(path.string(), "unsupported input type '" + ext +
-                                  "' (goldbridge reads .qc, .smd, .bmp, .mdl, .glb and .gltf here)");
+  if (ext == ".glb" || ext == ".gltf") {
+    GltfReadOptions gltf;
+    gltf.fps = options.fps;
+    return in_half_life_units(read_gltf(path, nullptr, gltf), options);
+  }
+  if (is_assimp_format(ext)) {
+    AssimpReadOptions assimp;
+    assimp.fps = options.fps;
+    return in_half_life_units(read_assimp(path, nullptr, assimp), options);
+  }
+  fail_in_file(path.string(),
+               "unsupported input type '" + ext +
+                   "' (goldbridge reads .qc, .smd, .bmp, .mdl, .glb, .gltf, .obj, .fbx and .dae)");
 }
 
 } // namespace gb::cli

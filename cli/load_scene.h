@@ -11,7 +11,18 @@ namespace gb::cli {
 // Lower-case extension with the dot, e.g. ".qc".
 std::string extension_of(const std::filesystem::path& path);
 
-// Throws gb::Error for unreadable or malformed input and for unsupported extensions.
-Scene load_scene(const std::filesystem::path& path);
+struct LoadOptions {
+  double metres_per_unit = 0.0254; // glTF/FBX/OBJ metres -> Half-Life units (--scale)
+  float fps = 30.0f;               // rate glTF/FBX animations are sampled at (--fps)
+};
+
+// Throws gb::Error for unreadable or malformed input and for unsupported extensions. glTF,
+// FBX and OBJ scenes come back converted to Half-Life units and axes (Z up, facing -Y in SMD
+// terms, which the compiler turns to the engine's forward).
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// True for the formats of modern tools (glTF, FBX, OBJ...), whose scenes need
+// prepare_for_goldsrc before they become a Half-Life model.
+bool is_modern_format(const std::filesystem::path& path);
 
 } // namespace gb::cli

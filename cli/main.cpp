@@ -58,15 +58,34 @@ int main(int argc, char** argv) {
 
   gb::cli::ConvertRequest convert_request;
   CLI::App* convert = app.add_subcommand(
-      "convert", "Convert a model: .mdl/.qc/.smd -> .glb/.gltf/.qc/.mdl (by extension)");
+      "convert", "Convert a model: .glb/.gltf/.fbx/.obj/.mdl/.qc/.smd -> .mdl/.qc/.glb/.gltf");
   convert->add_option("input", convert_request.input, "Input file")->required();
-  convert->add_option("output", convert_request.output, "Output file")->required();
+  convert->add_option("output", convert_request.output, "Output file (or folder with --to)")
+      ->required();
+  convert->add_option("--to", convert_request.to, "Output kind, when OUT is a folder")
+      ->check(CLI::IsMember({"mdl", "qc", "glb", "gltf"}));
   convert
       ->add_option("--scale", convert_request.scale,
-                   "Metres per Half-Life unit for glTF output (default 0.0254: one inch)")
+                   "Metres per Half-Life unit, both ways (default 0.0254: one inch)")
       ->check(CLI::PositiveNumber);
   convert->add_flag("--lossless", convert_request.lossless,
                     "SMD numbers that read back bit-exact (QC output)");
+  convert->add_option("--fps", convert_request.fps, "Rate glTF/FBX animations are sampled at (30)")
+      ->check(CLI::Range(1.0f, 1000.0f));
+  convert
+      ->add_option("--rebind", convert_request.rebind,
+                   "One bone per vertex: max-weight, min-error or helpers (default)")
+      ->check(CLI::IsMember({"max-weight", "min-error", "helpers"}));
+  convert
+      ->add_option("--helper-step", convert_request.helper_step,
+                   "Weight ratio step that groups vertices for helper bones (0.25)")
+      ->check(CLI::Range(0.01f, 1.0f));
+  convert->add_option("--max-texture", convert_request.max_texture, "Largest texture side (512)")
+      ->check(CLI::Range(8, 4096));
+  convert->add_option("--max-bones", convert_request.max_bones, "Bone limit to fit (127)")
+      ->check(CLI::Range(1, 127));
+  convert->add_option("--qc-fragment", convert_request.qc_fragment,
+                      "QC commands for the converted model (default: <input>.qci beside it)");
 
   std::string decompile_input, decompile_dir;
   bool decompile_lossless = false;

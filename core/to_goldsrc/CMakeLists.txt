@@ -5,8 +5,10 @@ add_library(goldbridge_core_to_goldsrc STATIC
   bone_limit.cpp
   bone_merge.cpp
   missing_uvs.cpp
+  prepare.cpp
   safe_names.cpp
   sequences_from_animations.cpp
   texture_names.cpp
 )
-target_link_libraries(goldbridge_core_to_goldsrc PUBLIC goldbridge_core)
+target_link_libraries(goldbridge_core_to_goldsrc PUBLIC goldbridge_core goldbridge_core_rigging
+  goldbridge_core_textures)

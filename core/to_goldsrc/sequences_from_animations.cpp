@@ -51,6 +51,18 @@ bool animation_loops(const Scene& scene, const Animation& animation) {
   return true;
 }
 
+void pose_every_bone(Scene& scene) {
+  for (Animation& animation : scene.animations) {
+    if (animation.bone_count != int(scene.bones.size())) continue;
+    for (int b = 0; b < animation.bone_count; ++b) {
+      if (size_t(b) < animation.bone_present.size() && animation.bone_present[size_t(b)]) continue;
+      for (int f = 0; f < animation.frame_count(); ++f)
+        animation.pose(f, b) = scene.bones[size_t(b)].rest;
+    }
+    animation.bone_present.assign(scene.bones.size(), 1);
+  }
+}
+
 void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report) {
   if (!scene.game.sequences.empty()) return;
   if (scene.animations.empty()) {

@@ -15,6 +15,11 @@ namespace gb {
 // cycle travels; its travel is what motion extraction (LX) takes out.
 bool animation_loops(const Scene& scene, const Animation& animation);
 
+// Makes every animation pose every bone: a bone glTF or FBX does not animate stays at its rest
+// (node) pose, while the compiler, like studiomdl, would give a bone missing from an animation
+// its reference (bind) pose, which differs when inverse bind matrices are not the rest pose.
+void pose_every_bone(Scene& scene);
+
 // Adds one sequence per animation when the scene has none yet (a scene from a QC or an MDL
 // already has its own); a scene without animations gets "idle", one frame of the rest pose,
 // since the engine needs at least one sequence. One report line per sequence.

@@ -8,14 +8,9 @@ if(EXISTS ${steps_dir}/bone_table.cpp AND EXISTS ${steps_dir}/sequences.cpp
     AND EXISTS ${steps_dir}/links.cpp)
   list(APPEND compile_test_sources compile_model_test.cpp)
   if(TARGET goldbridge_import_qc AND TARGET goldbridge_import_mdl)
-    find_package(assimp QUIET)
     list(APPEND compile_test_sources corpus_compile_test.cpp)
-    list(APPEND compile_test_libs goldbridge_import_qc goldbridge_import_mdl)
-    if(assimp_FOUND)
-      list(APPEND compile_test_libs assimp::assimp)
-    else()
-      list(APPEND compile_test_libs assimp)
-    endif()
+    list(APPEND compile_test_libs goldbridge_import_qc goldbridge_import_mdl
+      goldbridge_test_assimp_check)
   endif()
 endif()
 

@@ -119,3 +119,21 @@ TEST(Sequences, RestPoseIdleWhenThereAreNoAnimationsAndNothingWhenSequencesExist
 
 } // namespace
 } // namespace gb
+
+namespace gb {
+namespace {
+
+TEST(Sequences, BonesTheSourceDoesNotAnimateStayAtRest) {
+  Scene scene = two_bone_scene();
+  Animation a = animation(scene, "wave", 3, 0.5f, 0.0f);
+  a.bone_present[0] = 0;
+  for (int f = 0; f < 3; ++f) a.pose(f, 0) = {{9, 9, 9}, {}};
+  scene.animations = {a};
+  pose_every_bone(scene);
+  EXPECT_EQ(scene.animations[0].bone_present, (std::vector<uint8_t>{1, 1}));
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(scene.animations[0].pose(f, 0), scene.bones[0].rest);
+  EXPECT_EQ(scene.animations[0].pose(2, 1).rotation.x, 0.5f);
+}
+
+} // namespace
+} // namespace gb

@@ -1,0 +1,65 @@
+#include "core/to_goldsrc/prepare.h"
+
+#include "core/to_goldsrc/bone_limit.h"
+#include "core/to_goldsrc/missing_uvs.h"
+#include "core/to_goldsrc/sequences_from_animations.h"
+#include "core/to_goldsrc/texture_names.h"
+
+#include <cstdio>
+
+namespace gb {
+namespace {
+
+bool has_split_weights(const Scene& scene) {
+  for (const Mesh& mesh : scene.meshes)
+    for (const Triangle& t : mesh.triangles)
+      for (const Vertex& v : t.corners)
+        if (v.weights.size() > 1) return true;
+  return false;
+}
+
+const char* method_name(RebindMethod method) {
+  switch (method) {
+  case RebindMethod::MaxWeight:
+    return "max-weight";
+  case RebindMethod::MinError:
+    return "min-error";
+  case RebindMethod::Helpers:
+    return "helpers";
+  }
+  return "?";
+}
+
+std::string rebind_line(const RebindReport& r, RebindMethod method) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "rigid rebinding (%s): error against the source skinning mean %.3f max %.3f "
+                "units (heaviest weight: mean %.3f max %.3f), %d helper bones for %d vertices",
+                method_name(method), r.result.mean, r.result.max, r.max_weight.mean,
+                r.max_weight.max, r.helper_bones, r.helper_vertices);
+  return text;
+}
+
+} // namespace
+
+GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
+  GoldsrcReport report;
+  pose_every_bone(scene);
+  drop_unused_bones(scene, &report.lines);
+  merge_bones_to_limit(scene, options.max_bones, options.source, &report.lines);
+  report.skinned = has_split_weights(scene);
+  if (report.skinned) {
+    RebindOptions rebind = options.rebind;
+    rebind.max_bones = options.max_bones;
+    report.rebind = rebind_rigidly(scene, rebind);
+    report.lines.push_back(rebind_line(report.rebind, rebind.method));
+  }
+  make_missing_uvs(scene, &report.lines);
+  name_textures_for_goldsrc(scene);
+  make_textures_indexed(scene, options.textures, &report.lines);
+  build_body_parts(scene, options.submodels, options.source, &report.lines);
+  add_sequences_for_animations(scene, &report.lines);
+  return report;
+}
+
+} // namespace gb
