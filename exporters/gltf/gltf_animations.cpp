@@ -106,11 +106,24 @@ void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequen
   doc.animations.push_back(std::move(animation));
 }
 
+// Buffer bytes the sequences' keys take (times, translations, rotations, view alignment), so
+// the buffer grows once instead of copying itself over and over.
+size_t sequence_key_bytes(const Scenes& scenes) {
+  size_t bytes = 0;
+  const size_t per_frame = sizeof(float) * (1 + 7 * scenes.source.bones.size());
+  for (const Sequence& sequence : scenes.source.game.sequences)
+    for (int blend : sequence.blends)
+      if (writable(scenes.source, blend))
+        bytes += size_t(scenes.source.animations[size_t(blend)].frame_count()) * per_frame + 3;
+  return bytes;
+}
+
 } // namespace
 
 int write_animations(Document& doc, const Scenes& scenes) {
   int written = 0;
   const auto& sequences = scenes.source.game.sequences;
+  doc.bin.reserve(doc.bin.size() + sequence_key_bytes(scenes));
   for (size_t s = 0; s < sequences.size(); ++s) {
     for (size_t k = 0; k < sequences[s].blends.size(); ++k) {
       if (!writable(scenes.source, sequences[s].blends[k])) continue;

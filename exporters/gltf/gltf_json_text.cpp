@@ -2,6 +2,9 @@
 
 #include "exporters/gltf/gltf_json_writer.h"
 
+#include <charconv>
+#include <cstring>
+
 namespace gb::gltf {
 namespace {
 
@@ -19,20 +22,38 @@ void put_floats(std::string& out, const char* key, const std::vector<float>& val
   out += ']';
 }
 
-void put_accessor(std::string& out, const Accessor& a) {
-  out += "{\"bufferView\":";
-  put_int(out, a.view);
-  if (a.offset) {
-    out += ",\"byteOffset\":";
-    put_int(out, int64_t(a.offset));
+// One record of a list is put together in a small buffer and appended at once: appending
+// every piece to the string cost more than the digits themselves. A record holds a few fixed
+// keys, our own short type and path names and at most five integers, far below the capacity.
+class Record {
+public:
+  Record& text(std::string_view piece) {
+    std::memcpy(end_, piece.data(), piece.size());
+    end_ += piece.size();
+    return *this;
   }
-  out += ",\"componentType\":";
-  put_int(out, a.component_type);
-  out += ",\"count\":";
-  put_int(out, int64_t(a.count));
-  out += ",\"type\":\"";
-  out += a.type;
-  out += '"';
+  Record& number(int64_t value) {
+    end_ = std::to_chars(end_, buffer_ + sizeof buffer_, value).ptr;
+    return *this;
+  }
+  void append_to(std::string& out) {
+    out.append(buffer_, size_t(end_ - buffer_));
+    end_ = buffer_;
+  }
+
+private:
+  char buffer_[256];
+  char* end_ = buffer_;
+};
+
+void put_accessor(std::string& out, const Accessor& a) {
+  Record r;
+  r.text("{\"bufferView\":").number(a.view);
+  if (a.offset) r.text(",\"byteOffset\":").number(int64_t(a.offset));
+  r.text(",\"componentType\":").number(a.component_type);
+  r.text(",\"count\":").number(int64_t(a.count));
+  r.text(",\"type\":\"").text(a.type).text("\"");
+  r.append_to(out);
   if (!a.min.empty()) {
     put_floats(out, ",\"min\":", a.min);
     put_floats(out, ",\"max\":", a.max);
@@ -41,39 +62,30 @@ void put_accessor(std::string& out, const Accessor& a) {
 }
 
 void put_view(std::string& out, const BufferView& v) {
-  out += "{\"buffer\":0,\"byteOffset\":";
-  put_int(out, int64_t(v.offset));
-  out += ",\"byteLength\":";
-  put_int(out, int64_t(v.length));
-  if (v.target) {
-    out += ",\"target\":";
-    put_int(out, v.target);
-  }
-  out += '}';
+  Record r;
+  r.text("{\"buffer\":0,\"byteOffset\":").number(int64_t(v.offset));
+  r.text(",\"byteLength\":").number(int64_t(v.length));
+  if (v.target) r.text(",\"target\":").number(v.target);
+  r.text("}").append_to(out);
 }
 
 void put_animation(std::string& out, const AnimationEntry& a) {
   out += "{\"name\":";
   put_string(out, a.name);
-  out += ",\"channels\":[";
+  Record r;
+  r.text(",\"channels\":[");
   for (size_t i = 0; i < a.channels.size(); ++i) {
-    out += i ? ",{\"sampler\":" : "{\"sampler\":";
-    put_int(out, int64_t(i));
-    out += ",\"target\":{\"node\":";
-    put_int(out, a.channels[i].node);
-    out += ",\"path\":\"";
-    out += a.channels[i].path;
-    out += "\"}}";
+    r.text(i ? ",{\"sampler\":" : "{\"sampler\":").number(int64_t(i));
+    r.text(",\"target\":{\"node\":").number(a.channels[i].node);
+    r.text(",\"path\":\"").text(a.channels[i].path).text("\"}}").append_to(out);
   }
-  out += "],\"samplers\":[";
+  r.text("],\"samplers\":[");
   for (size_t i = 0; i < a.channels.size(); ++i) {
-    out += i ? ",{\"input\":" : "{\"input\":";
-    put_int(out, a.channels[i].input);
-    out += ",\"interpolation\":\"LINEAR\",\"output\":";
-    put_int(out, a.channels[i].output);
-    out += '}';
+    r.text(i ? ",{\"input\":" : "{\"input\":").number(a.channels[i].input);
+    r.text(",\"interpolation\":\"LINEAR\",\"output\":").number(a.channels[i].output);
+    r.text("}").append_to(out);
   }
-  out += ']';
+  r.text("]").append_to(out);
   if (!a.extras.empty()) {
     out += ",\"extras\":";
     out += a.extras;

@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <map>
+#include <unordered_map>
 
 namespace gb::gltf {
 namespace {
@@ -16,13 +17,24 @@ struct Corner {
   uint16_t joint;
 };
 
+using CornerKey = std::array<uint32_t, 9>; // exact bits of a corner
+
+struct CornerKeyHash {
+  size_t operator()(const CornerKey& key) const {
+    uint64_t h = 14695981039346656037ull; // FNV-1a over the words
+    for (uint32_t word : key) h = (h ^ word) * 1099511628211ull;
+    return size_t(h ^ (h >> 32));
+  }
+};
+
+// Corners are numbered in order of first use, so the lookup's own order never shows.
 struct Primitive {
   std::vector<Corner> corners;
   std::vector<uint32_t> indices;
-  std::map<std::array<uint32_t, 9>, uint32_t> lookup; // exact bits -> corner
+  std::unordered_map<CornerKey, uint32_t, CornerKeyHash> lookup;
 };
 
-std::array<uint32_t, 9> key_of(const Corner& c) {
+CornerKey key_of(const Corner& c) {
   return {std::bit_cast<uint32_t>(c.position.x),
           std::bit_cast<uint32_t>(c.position.y),
           std::bit_cast<uint32_t>(c.position.z),

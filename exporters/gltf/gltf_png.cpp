@@ -81,7 +81,7 @@ std::vector<uint8_t> encode_png(const Image& image, bool masked) {
   return out;
 }
 
-PngEncoding start_png_encoding(const std::vector<ImageFile>& images) {
+PngEncoding start_png_encoding(const std::vector<ImageFile>& images, bool may_use_a_thread) {
   std::vector<std::pair<const Image*, bool>> jobs;
   size_t bytes = 0;
   for (const ImageFile& file : images) {
@@ -94,7 +94,8 @@ PngEncoding start_png_encoding(const std::vector<ImageFile>& images) {
     return pngs;
   };
   // A thread costs more than encoding a few small textures.
-  const bool worth_a_thread = bytes >= 256 * 1024 && std::thread::hardware_concurrency() > 1;
+  const bool worth_a_thread =
+      may_use_a_thread && bytes >= 256 * 1024 && std::thread::hardware_concurrency() > 1;
   return std::async(worth_a_thread ? std::launch::async : std::launch::deferred, std::move(encode));
 }
 

@@ -20,7 +20,7 @@ std::vector<uint8_t> encode_png(const Image& image, bool masked);
 // second thread while the caller builds the rest of the document; the bytes are the same
 // either way. An encoding error is thrown by finish_png_encoding.
 using PngEncoding = std::future<std::vector<std::vector<uint8_t>>>;
-PngEncoding start_png_encoding(const std::vector<ImageFile>& images);
+PngEncoding start_png_encoding(const std::vector<ImageFile>& images, bool may_use_a_thread);
 void finish_png_encoding(PngEncoding& encoding, std::vector<ImageFile>& images);
 
 } // namespace gb::gltf

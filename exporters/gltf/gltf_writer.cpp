@@ -67,7 +67,7 @@ gltf::Document build_document(const Scene& source, const Scene& converted,
   const int skeleton = gltf::write_skeleton(doc, scenes);
   const int skin = gltf::write_skin(doc, scenes, skeleton);
   gltf::write_materials(doc, scenes);
-  gltf::PngEncoding pngs = gltf::start_png_encoding(doc.images);
+  gltf::PngEncoding pngs = gltf::start_png_encoding(doc.images, options.texture_thread);
   gltf::write_variants(doc, source);
   std::vector<int> meshes = gltf::write_meshes(doc, scenes);
   std::vector<int> roots = gltf::write_mesh_nodes(doc, scenes, meshes, skin);

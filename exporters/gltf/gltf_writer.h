@@ -39,6 +39,9 @@ struct GltfWriteOptions {
   // Add each sequence's LX/LY/LZ linear movement back to the root bones, so that a walk
   // travels instead of walking on the spot as the engine stores it.
   bool restore_linear_movement = true;
+  // Encode large textures on a second thread while the rest of the file is built. The bytes
+  // written are the same either way; false keeps everything on the calling thread.
+  bool texture_thread = true;
 };
 
 // Throws gb::Error naming the output when the extension is neither .glb nor .gltf, when the

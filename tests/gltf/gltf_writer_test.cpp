@@ -219,6 +219,26 @@ TEST(GltfWriter, SameSceneGivesSameBytes) {
   }
 }
 
+// Large textures are encoded on a second thread; the file must not depend on it.
+TEST(GltfWriter, TextureThreadGivesSameBytes) {
+  Scene scene = gltf_test_scene();
+  for (Image& image : scene.images) {
+    image.width = image.height = 512;
+    image.pixels.resize(512 * 512);
+    for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = uint8_t(i * 7 + i / 512);
+  }
+  const std::filesystem::path folder = scratch_dir("gltf_texture_thread");
+  GltfWriteOptions threaded, single;
+  single.texture_thread = false;
+  write_gltf(scene, folder / "threaded.glb", threaded);
+  write_gltf(scene, folder / "single.glb", single);
+  EXPECT_EQ(read_file(folder / "threaded.glb"), read_file(folder / "single.glb"));
+  tinygltf::Model model;
+  ASSERT_TRUE(load_gltf(folder / "threaded.glb", model));
+  ASSERT_FALSE(model.images.empty());
+  EXPECT_EQ(model.images[0].width, 512);
+}
+
 TEST(GltfWriter, AnimationsNoSequencePlaysAreKept) {
   Scene scene = gltf_test_scene();
   scene.animations.push_back(scene.animations[0]);
