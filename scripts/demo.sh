@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian packages, builds goldbridge and runs it on the bundled sample model
-# (fixtures/crate: a QC with its SMDs and 8-bit BMP, made by fixtures/make_crate.py): prints
-# what it holds, compiles it to out/demo/crate.mdl and converts that to out/demo/crate.glb.
+# Installs the Debian packages, builds goldbridge and runs its main job on the bundled Blender
+# character (fixtures/blender/character.glb, made by fixtures/blender/make_fixtures.py: a
+# skinned, textured humanoid with a walk and an idle): prints what it holds, converts it into a
+# game-ready Half-Life model out/demo/character.mdl (rigid rebinding with helper bones, 8-bit
+# power-of-two texture, one sequence per animation), prints what that model holds, and writes
+# the same conversion as an editable QC project (out/demo/character_qc/) that it compiles again.
 # Usage: bash scripts/demo.sh   (from anywhere in the clone); output goes to out/demo/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -10,9 +13,11 @@ bash scripts/install-deps.sh
 build="${GOLDBRIDGE_BUILD_DIR:-build}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$build" --target goldbridge -j "$(nproc)"
+gb="$build/cli/goldbridge"
 mkdir -p out/demo
-"$build/cli/goldbridge" info fixtures/crate/crate.qc
-"$build/cli/goldbridge" compile fixtures/crate/crate.qc -o out/demo/crate.mdl
-"$build/cli/goldbridge" info out/demo/crate.mdl
-"$build/cli/goldbridge" convert out/demo/crate.mdl out/demo/crate.glb
-echo "wrote out/demo/crate.glb"
+"$gb" info fixtures/blender/character.glb
+"$gb" convert fixtures/blender/character.glb out/demo/character.mdl
+"$gb" info out/demo/character.mdl
+"$gb" convert fixtures/blender/character.glb out/demo/character_qc --to qc
+"$gb" compile out/demo/character_qc/character.qc -o out/demo/character_from_qc.mdl
+echo "wrote out/demo/character.mdl, out/demo/character_qc/ and out/demo/character_from_qc.mdl"
