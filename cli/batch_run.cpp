@@ -74,6 +74,10 @@ void convert_item(BatchItem& item, const BatchRunOptions& options) {
   request.output = output;
   request.scale = options.scale;
   request.lossless = options.lossless;
+  // What a conversion changed (rebinding errors, resized textures) is per file detail; the
+  // workers must not interleave it with the progress lines.
+  std::vector<std::string> messages;
+  request.messages = &messages;
   run_convert(request);
   item.status = BatchStatus::converted;
 }
