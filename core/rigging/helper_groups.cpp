@@ -71,13 +71,8 @@ std::map<PairKey, std::vector<size_t>> points_by_pair(const SkinSamples& samples
 void measure_group(const SkinSamples& samples, HelperGroup& group) {
   for (size_t p : group.candidates) {
     const glm::vec4 offset(samples.points.points[p].position - group.centre, 1.0f);
-    const glm::vec3* source = samples.source_of(p);
-    double sum = 0.0;
-    for (size_t f = 0; f < samples.frame_count; ++f) {
-      const glm::dvec3 d = glm::dvec3(glm::vec3(group.world[f] * offset)) - glm::dvec3(source[f]);
-      sum += glm::dot(d, d);
-    }
-    group.squared_errors.push_back(sum);
+    group.squared_errors.push_back(squared_distance_sum(group.world.data(), 1, offset,
+                                                        samples.source_of(p), samples.frame_count));
   }
 }
 

@@ -42,12 +42,17 @@ SkinningError rigid_error(const SkinSamples& samples, const std::vector<int>& bo
 
 double squared_rigid_error(const SkinSamples& samples, size_t point, int bone) {
   const SkinTransforms& skin = samples.skin_of(point);
-  const glm::vec4 p(samples.points.points[point].position, 1.0f);
-  const glm::vec3* source = samples.source_of(point);
+  return squared_distance_sum(skin.frame(0) + bone, skin.bone_count,
+                              glm::vec4(samples.points.points[point].position, 1.0f),
+                              samples.source_of(point), samples.frame_count);
+}
+
+double squared_distance_sum(const glm::mat4* matrices, size_t stride, const glm::vec4& point,
+                            const glm::vec3* source, size_t frames) {
   double sum = 0.0;
-  for (size_t f = 0; f < samples.frame_count; ++f) {
+  for (size_t f = 0; f < frames; ++f) {
     const glm::dvec3 d =
-        glm::dvec3(glm::vec3(skin.frame(f)[size_t(bone)] * p)) - glm::dvec3(source[f]);
+        glm::dvec3(glm::vec3(matrices[f * stride] * point)) - glm::dvec3(source[f]);
     sum += glm::dot(d, d);
   }
   return sum;

@@ -31,4 +31,10 @@ SkinningError rigid_error(const SkinSamples& samples, const std::vector<int>& bo
 // Squared distance of point `point` bound to `bone`, summed over the frames.
 double squared_rigid_error(const SkinSamples& samples, size_t point, int bone);
 
+// Sum over f < frames of |matrices[f * stride] * point - source[f]|^2: one rigid motion (a
+// bone's column of SkinTransforms, stride = bone count, or a helper's matrices, stride 1)
+// against a point's source positions.
+double squared_distance_sum(const glm::mat4* matrices, size_t stride, const glm::vec4& point,
+                            const glm::vec3* source, size_t frames);
+
 } // namespace gb
