@@ -43,11 +43,16 @@ std::vector<Taps> axis_taps(int src_size, int dst_size) {
     t.first = first;
     double total = 0.0;
     for (int i = first; i <= last; ++i) {
-      // Outside its width a filter's formula is not zero (blackman-harris is periodic).
+      // A filter is defined within its width only (past it the formulas do not stop at 0).
       const double x = (i + 0.5 - centre) * scale;
       const float w = std::abs(x) < filter->width() / 2.0 ? (*filter)(float(x)) : 0.0f;
       t.weights.push_back(w);
       total += w;
+    }
+    if (!(total > 0.0)) { // cannot happen with these filters; a texel must come from somewhere
+      t.first = std::clamp(int(centre), 0, src_size - 1);
+      t.weights = {1.0f};
+      continue;
     }
     for (float& w : t.weights) w = float(w / total);
   }

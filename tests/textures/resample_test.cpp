@@ -57,7 +57,7 @@ struct SizeCase {
 // precision away from the borders. Growing uses another filter (resample.h says why).
 TEST(Resample, ShrinkingMatchesOpenImageIOResize) {
   for (const SizeCase& s : {SizeCase{37, 35, 32, 32}, SizeCase{100, 90, 64, 64},
-                            SizeCase{300, 200, 256, 128}, SizeCase{1024, 768, 512, 512}}) {
+                            SizeCase{300, 200, 256, 128}, SizeCase{400, 300, 256, 256}}) {
     SCOPED_TRACE(std::to_string(s.width) + "x" + std::to_string(s.height));
     const std::vector<float> texels = test_texels(s.width, s.height);
     const std::vector<float> ours =
