@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -228,6 +229,22 @@ TEST(AssimpImportCorpus, DroppedFeaturesWarnOnce) {
   EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
     return w.find("channel of node 'pCube1' moves no bone") != std::string::npos;
   }));
+}
+
+// Readers share no state: loads on several threads at once (the first ones also racing to
+// load the image decoder module) equal a load on its own.
+TEST(AssimpImportCorpus, ConcurrentLoadsEqualASerialOne) {
+  GB_REQUIRE_CORPUS(corpus);
+  const fs::path spider = corpus / "obj/spider/spider.obj";
+  const fs::path huesitos = corpus / "fbx/huesitos.fbx";
+  std::vector<Scene> scenes(4);
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < scenes.size(); ++i)
+    threads.emplace_back([&, i] { scenes[i] = read_assimp(i % 2 ? huesitos : spider); });
+  for (std::thread& t : threads) t.join();
+  const Scene serial_spider = read_assimp(spider), serial_huesitos = read_assimp(huesitos);
+  for (size_t i = 0; i < scenes.size(); ++i)
+    EXPECT_TRUE(scenes[i] == (i % 2 ? serial_huesitos : serial_spider)) << i;
 }
 
 } // namespace
