@@ -47,23 +47,23 @@ void write_glb(Document& doc, const std::filesystem::path& output) {
     image["mimeType"] = "image/png";
   }
   set_buffer(doc, nullptr);
-  std::string json = document_json(doc);
-  json.resize((json.size() + 3) & ~size_t(3), ' ');
   const size_t bin_size = (doc.bin.size() + 3) & ~size_t(3);
-  std::string out;
-  out.reserve(12 + 8 + json.size() + 8 + bin_size);
-  out = "glTF";
-  put_u32(out, 2);
-  put_u32(out, uint32_t(12 + 8 + json.size() + (bin_size == 0 ? 0 : 8 + bin_size)));
-  put_u32(out, uint32_t(json.size()));
-  out += "JSON";
-  out += json;
+  std::string out(20, '\0'); // file header and JSON chunk header, filled in below
+  append_document_json(doc, out, 3 + 8 + bin_size);
+  out.resize(20 + ((out.size() - 20 + 3) & ~size_t(3)), ' ');
+  const size_t json_size = out.size() - 20;
   if (bin_size != 0) {
     put_u32(out, uint32_t(bin_size));
     out.append("BIN\0", 4);
     out.append(reinterpret_cast<const char*>(doc.bin.data()), doc.bin.size());
     out.resize(out.size() + (bin_size - doc.bin.size()), '\0');
   }
+  std::string header = "glTF";
+  put_u32(header, 2);
+  put_u32(header, uint32_t(out.size()));
+  put_u32(header, uint32_t(json_size));
+  header += "JSON";
+  out.replace(0, header.size(), header);
   write_file_atomic(output, out);
 }
 

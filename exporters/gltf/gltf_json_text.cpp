@@ -93,10 +93,11 @@ void put_animation(std::string& out, const AnimationEntry& a) {
   out += '}';
 }
 
-template <typename T, typename Put>
-void put_list(std::string& out, const char* key, const std::vector<T>& items, Put put) {
+template <typename Separate, typename T, typename Put>
+void put_list(std::string& out, Separate& separate, const char* key, const std::vector<T>& items,
+              Put put) {
   if (items.empty()) return;
-  if (out.size() > 1) out += ',';
+  separate();
   out += key;
   out += '[';
   for (size_t i = 0; i < items.size(); ++i) {
@@ -113,21 +114,31 @@ void newline(std::string& out, int depth, int indent) {
 
 } // namespace
 
-std::string document_json(const Document& doc) {
-  std::string out = dump(doc.root);
-  out.pop_back(); // the closing brace; the lists follow the root's own members
-  out.reserve(out.size() + doc.accessors.size() * 96 + doc.views.size() * 64 +
-              doc.animations.size() * 64 * 112);
+void append_document_json(const Document& doc, std::string& out, size_t room_after) {
+  const std::string root = dump(doc.root);
+  out.reserve(out.size() + root.size() + doc.accessors.size() * 96 + doc.views.size() * 64 +
+              doc.animations.size() * 64 * 112 + room_after);
+  out.append(root, 0, root.size() - 1); // not the closing brace: the lists follow
+  const bool empty_root = root.size() == 2;
+  auto separate = [&, first = empty_root]() mutable {
+    if (!first) out += ',';
+    first = false;
+  };
   for (const TextMember& member : doc.text_members) {
-    if (out.size() > 1) out += ',';
+    separate();
     put_string(out, member.key);
     out += ':';
     out += member.json;
   }
-  put_list(out, "\"accessors\":", doc.accessors, put_accessor);
-  put_list(out, "\"bufferViews\":", doc.views, put_view);
-  put_list(out, "\"animations\":", doc.animations, put_animation);
+  put_list(out, separate, "\"accessors\":", doc.accessors, put_accessor);
+  put_list(out, separate, "\"bufferViews\":", doc.views, put_view);
+  put_list(out, separate, "\"animations\":", doc.animations, put_animation);
   out += '}';
+}
+
+std::string document_json(const Document& doc) {
+  std::string out;
+  append_document_json(doc, out, 0);
   return out;
 }
 
