@@ -43,6 +43,18 @@ void expect_helpers_cut_error(const std::filesystem::path& file, double fraction
       << report.helper_bones << " helpers";
   EXPECT_LE(scene.bones.size(), 128u);
   EXPECT_TRUE(same_original_bones(before, scene));
+  for (size_t b = before.bones.size(); b < scene.bones.size(); ++b) {
+    EXPECT_TRUE(scene.bones[b].helper);
+    EXPECT_LT(scene.bones[b].parent, int(before.bones.size())); // a joint, never a helper
+  }
+  for (size_t a = 0; a < scene.animations.size(); ++a) {
+    const Animation& animation = scene.animations[a];
+    EXPECT_EQ(animation.bone_count, int(scene.bones.size()));
+    EXPECT_EQ(animation.bone_present.size(), scene.bones.size());
+    EXPECT_EQ(animation.frame_count(), before.animations[a].frame_count());
+    EXPECT_EQ(animation.poses.size(), size_t(animation.frame_count()) * scene.bones.size());
+  }
+  for (const Mesh& mesh : scene.meshes) EXPECT_EQ(mesh.bind_pose.size(), scene.bones.size());
   EXPECT_DOUBLE_EQ(rigid_binding_error(scene).mean, report.result.mean);
 }
 
@@ -71,6 +83,14 @@ TEST(RiggingCorpus, CesiumManHelpersCutTheErrorBy40PercentAtTheDefaultStep) {
 TEST(RiggingCorpus, CesiumManHelpersHalveTheErrorAtStepOneEighth) {
   GB_REQUIRE_CORPUS(corpus);
   expect_helpers_cut_error(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf", 0.5, 0.125f);
+}
+
+TEST(RiggingCorpus, CesiumManRebindsTheSameTwice) {
+  GB_REQUIRE_CORPUS(corpus);
+  Scene first = load_in_hl_units(corpus / "gltf/CesiumMan/glTF/CesiumMan.gltf"), second = first;
+  rebind_rigidly(first, {});
+  rebind_rigidly(second, {});
+  EXPECT_TRUE(first == second);
 }
 
 TEST(RiggingCorpus, FoxHelpersHalveTheError) {
