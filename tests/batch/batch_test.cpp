@@ -70,14 +70,12 @@ TEST(Batch, ToMdlMirrorsTheTreeAndListsFailures) {
   EXPECT_EQ(status_of(report, "loose/bad.smd"), "failed");
   EXPECT_NE(reason_of(report, "loose/bad.smd").find("bad.smd:7:"), std::string::npos);
   EXPECT_EQ(report["totals"]["failed"], 2);
-  // glTF inputs convert once the glTF importer exists, else they are skipped.
-  const int gltf_converted = int(status_of(report, "gltf/BoxAnimated.glb") == "converted") +
-                             int(status_of(report, "gltf/SimpleSkin.gltf") == "converted");
-  EXPECT_EQ(report["totals"]["converted"], 4 + gltf_converted);
-  // OBJ has no importer yet; glTF may or may not have one by now: never a failure.
-  EXPECT_EQ(status_of(report, "obj/box.obj"), "skipped");
-  EXPECT_NE(status_of(report, "gltf/BoxAnimated.glb"), "failed");
-  EXPECT_NE(status_of(report, "gltf/SimpleSkin.gltf"), "failed");
+  // glTF, and OBJ through Assimp, become game-ready models too (issue #5).
+  EXPECT_EQ(status_of(report, "gltf/BoxAnimated.glb"), "converted");
+  EXPECT_EQ(status_of(report, "gltf/SimpleSkin.gltf"), "converted");
+  EXPECT_EQ(status_of(report, "obj/box.obj"), "converted");
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/obj/box.mdl"));
+  EXPECT_EQ(report["totals"]["converted"], 7);
 
   EXPECT_NE(run.output.find("failed 2"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("failed loose/bad.smd: "), std::string::npos) << run.output;
