@@ -8,15 +8,13 @@ target_compile_definitions(goldbridge_test_support PUBLIC
   GOLDBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOLDBRIDGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# Assimp's HL1 importer as a second reader of compiled models.
-find_package(assimp QUIET)
+# Assimp's HL1 importer as a second reader of compiled models. Plain libassimp, as in
+# importers/assimp/CMakeLists.txt: the assimp::assimp target would load libdraco (and its
+# copy of tinygltf) ahead of Debian's libtinygltf in tests that also read glTF.
+find_library(GOLDBRIDGE_ASSIMP_LIBRARY NAMES assimp REQUIRED)
 add_library(goldbridge_test_assimp_check STATIC support/mdl_assimp_check.cpp)
-target_link_libraries(goldbridge_test_assimp_check PUBLIC goldbridge_mdl_format GTest::gtest)
-if(assimp_FOUND)
-  target_link_libraries(goldbridge_test_assimp_check PUBLIC assimp::assimp)
-else()
-  target_link_libraries(goldbridge_test_assimp_check PUBLIC assimp)
-endif()
+target_link_libraries(goldbridge_test_assimp_check PUBLIC goldbridge_mdl_format GTest::gtest
+  ${GOLDBRIDGE_ASSIMP_LIBRARY})
 
 # gb_add_test(NAME name SOURCES ... LIBS ...): one GoogleTest executable registered with CTest.
 function(gb_add_test)
