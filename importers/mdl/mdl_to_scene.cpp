@@ -20,6 +20,10 @@ void add_bones(const compiled::Model& model, Scene& scene) {
     bone.parent = b.parent;
     bone.rest.position = glm::vec3(b.value[0], b.value[1], b.value[2]);
     bone.rest.rotation = glm::vec3(b.value[3], b.value[4], b.value[5]);
+    // The MDL has no field saying a bone is one of goldbridge's rigid-rebinding helpers
+    // (core/rigging/helper_bones.cpp); their name, helper_<joint>_<joint>_<percent>, marks
+    // them, so that a glTF export of a converted model flags them again.
+    bone.helper = b.name.rfind("helper_", 0) == 0;
     scene.bones.push_back(std::move(bone));
   }
 }

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <regex>
 
 namespace gb::test {
 namespace {
@@ -74,6 +75,26 @@ TEST(ConvertCli, SidecarFragmentBesideTheInputIsApplied) {
   EXPECT_EQ(wrong.exit_code, 1);
   EXPECT_NE(wrong.output.find("hero.qci:1"), std::string::npos) << wrong.output;
   EXPECT_FALSE(fs::exists(dir / "bad.mdl"));
+}
+
+} // namespace
+} // namespace gb::test
+
+namespace gb::test {
+namespace {
+
+TEST(ConvertCli, HelperBonesStayMarkedInAGltfExportOfTheConvertedModel) {
+  const fs::path out = scratch_dir("convert_cli_helpers");
+  ASSERT_EQ(run_cli("convert " + fixture("character.glb") + " " + quoted((out / "c.mdl").string()))
+                .exit_code,
+            0);
+  const RunResult r = run_cli("convert " + quoted((out / "c.mdl").string()) + " " +
+                              quoted((out / "c.gltf").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "c.gltf");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(std::regex_search(json, std::regex(R"("extras"\s*:\s*\{\s*"helper"\s*:\s*true)")));
+  EXPECT_NE(json.find("helper_"), std::string::npos);
 }
 
 } // namespace
