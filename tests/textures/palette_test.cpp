@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+extern "C" int omp_get_max_threads(void);
 extern "C" void omp_set_num_threads(int);
 
 namespace gb {
@@ -141,8 +142,10 @@ TEST(Palette, QuantiserIsDeterministic) {
   const PaletteResult first = quantize_to_palette(rgba);
   EXPECT_EQ(quantize_to_palette(rgba).image, first.image);
   // The caller's OpenMP team size must not matter, nor other threads quantising at once.
+  const int team = omp_get_max_threads();
   omp_set_num_threads(4);
   EXPECT_EQ(quantize_to_palette(rgba).image, first.image);
+  omp_set_num_threads(team);
   PaletteResult in_threads[2];
   std::thread a([&] { in_threads[0] = quantize_to_palette(rgba); });
   std::thread b([&] { in_threads[1] = quantize_to_palette(rgba); });
