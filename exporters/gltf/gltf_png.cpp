@@ -50,6 +50,9 @@ std::vector<uint8_t> encode_png(const Image& image, bool masked) {
   check_size(image);
   const size_t row_bytes = size_t(image.width) * (image.format == PixelFormat::Rgba8 ? 4 : 1);
   std::vector<uint8_t> out;
+  // Room for the stored pixels (a filter byte per row, chunk and block headers, palette), so
+  // the output is not copied as it grows.
+  out.reserve(row_bytes * size_t(image.height) * 17 / 16 + size_t(image.height) + 4096);
   std::vector<png_bytep> rows(size_t(image.height));
   for (size_t y = 0; y < rows.size(); ++y)
     rows[y] = const_cast<png_bytep>(image.pixels.data() + y * row_bytes); // libpng only reads
