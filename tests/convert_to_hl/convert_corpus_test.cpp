@@ -62,3 +62,28 @@ TEST(ConvertCorpus, EveryModernSampleBecomesAGameReadyModelOrAClearError) {
 
 } // namespace
 } // namespace gb::test
+
+namespace gb::test {
+namespace {
+
+TEST(ConvertCorpus, FoxFitsASmallBoneLimitByMergingItsCheapestBones) {
+  GB_REQUIRE_CORPUS(corpus);
+  GoldsrcOptions options;
+  options.max_bones = 16; // Fox has 24 joints
+  const Conversion c =
+      convert_to_mdl(corpus / "gltf/Fox/Fox.glb", scratch_dir("convert_fox_16"), options);
+  check_game_ready(c);
+  EXPECT_LE(c.model.bones.size(), 16u);
+  EXPECT_EQ(c.report.rebind.helper_bones, 0) << "no budget left for helpers";
+  int merges = 0;
+  for (const std::string& line : c.report.lines)
+    if (line.find("merged into") != std::string::npos) {
+      ++merges;
+      EXPECT_NE(line.find("mean error"), std::string::npos) << line;
+    }
+  EXPECT_GE(merges, 8);
+  EXPECT_EQ(c.model.sequences.size(), 3u);
+}
+
+} // namespace
+} // namespace gb::test
