@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
+#include "formats/mdl/pose.h"
 #include "importers/qc/qc_reader.h"
 #include "tests/convert_to_hl/convert_support.h"
 #include "tests/pose/model_vs_model.h"
@@ -138,6 +139,35 @@ TEST(ConvertFixtures, QcProjectOfTheCharacterCompilesToTheSameModel) {
   const PoseComparison pose = compare_models(direct.model, recompiled);
   EXPECT_TRUE(pose.problems.empty()) << pose.problems.front();
   EXPECT_LT(pose.max_error, 0.05);
+}
+
+} // namespace
+} // namespace gb::test
+
+namespace gb::test {
+namespace {
+
+// Blender's front is -Y; the character walks that way. In the engine forward is +X.
+TEST(ConvertFixtures, CharacterWalksTowardsTheEnginesForward) {
+  const Conversion c = convert_to_mdl(fixture("character.glb"), scratch_dir("convert_forward"));
+  int walk = -1;
+  for (size_t s = 0; s < c.model.sequences.size(); ++s)
+    if (c.model.sequences[s].name == "walk") walk = int(s);
+  ASSERT_GE(walk, 0);
+  const int frames = c.model.sequences[size_t(walk)].frame_count;
+  const glm::vec3 start = mdl::sequence_pose(c.model, walk, 0, 0)[0].position;
+  const glm::vec3 middle = mdl::sequence_pose(c.model, walk, 0, frames / 2)[0].position;
+  // Half a 1.2 m stride is about 23.6 units, all of it along +X.
+  EXPECT_NEAR(middle.x - start.x, 0.6 / 0.0254, 1.0);
+  EXPECT_NEAR(middle.y - start.y, 0.0, 0.5);
+  // Standing: the head is well above the feet (Z up), about 1.8 m tall.
+  float low = 1e9f, high = -1e9f;
+  const auto bones = mdl::bone_matrices(c.model, mdl::default_pose(c.model));
+  for (const glm::vec3& p : mdl::posed_vertices(c.model.body_parts[0].models[0], bones)) {
+    low = std::min(low, p.z);
+    high = std::max(high, p.z);
+  }
+  EXPECT_NEAR(high - low, 1.8 / 0.0254, 2.0);
 }
 
 } // namespace
