@@ -46,8 +46,8 @@ int run_batch(const BatchRequest& request) {
   size_t pending = 0;
   for (const BatchItem& item : items) pending += item.status == BatchStatus::pending;
   BatchProgress progress(progress_style_for_stderr(request.quiet), pending);
-  BatchRunOptions options{request.in_dir,   request.out_dir, request.scale,
-                          request.lossless, request.force,   worker_count(request.jobs)};
+  BatchRunOptions options{request.in_dir, request.out_dir, request.convert, request.force,
+                          worker_count(request.jobs)};
   const bool interrupted = run_batch_items(items, options, progress);
   progress.close();
 

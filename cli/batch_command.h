@@ -2,6 +2,8 @@
 // mirrored under OUT_DIR, in parallel, incrementally (see README, "batch").
 #pragma once
 
+#include "cli/convert_command.h"
+
 #include <filesystem>
 #include <string>
 
@@ -10,9 +12,10 @@ namespace gb::cli {
 struct BatchRequest {
   std::filesystem::path in_dir;
   std::filesystem::path out_dir;
-  std::string to;               // "mdl", "glb", "gltf" or "qc"
-  double scale = 0.0254;        // metres per Half-Life unit, for glTF output
-  bool lossless = false;        // SMD numbers that read back bit-exact, for QC output
+  std::string to; // "mdl", "glb", "gltf" or "qc"
+  // The options of `convert` (scale, rebinding, texture and bone limits...); input and
+  // output are set per file.
+  ConvertRequest convert;
   unsigned jobs = 0;            // 0 = std::thread::hardware_concurrency()
   bool quiet = false;           // no progress and no summary; failures are still printed
   bool force = false;           // redo up-to-date outputs

@@ -69,11 +69,10 @@ void convert_item(BatchItem& item, const BatchRunOptions& options) {
     return;
   }
   fs::create_directories(output.parent_path());
-  ConvertRequest request;
+  ConvertRequest request = options.convert;
   request.input = options.in_dir / item.input;
   request.output = output;
-  request.scale = options.scale;
-  request.lossless = options.lossless;
+  request.to.clear(); // the output path already has the kind's extension
   // What a conversion changed (rebinding errors, resized textures) is per file detail; the
   // workers must not interleave it with the progress lines.
   std::vector<std::string> messages;

@@ -3,6 +3,7 @@
 
 #include "cli/batch_plan.h"
 #include "cli/batch_progress.h"
+#include "cli/convert_command.h"
 
 #include <filesystem>
 
@@ -11,10 +12,9 @@ namespace gb::cli {
 struct BatchRunOptions {
   std::filesystem::path in_dir;
   std::filesystem::path out_dir;
-  double scale = 0.0254;
-  bool lossless = false;
-  bool force = false; // redo outputs that are up to date
-  unsigned jobs = 1;  // workers; each holds one model in memory at a time
+  ConvertRequest convert; // options for every file; input and output set per file
+  bool force = false;     // redo outputs that are up to date
+  unsigned jobs = 1;      // workers; each holds one model in memory at a time
 };
 
 // Converts every pending item (errors are caught per item and become `failed` with the

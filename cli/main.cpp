@@ -24,6 +24,26 @@ int run_info(const std::string& input, bool json) {
   return 0;
 }
 
+// The options `convert` and `batch` share: how a model is converted.
+void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
+  app->add_option("--scale", request.scale,
+                  "Metres per Half-Life unit, both ways (default 0.0254: one inch)")
+      ->check(CLI::PositiveNumber);
+  app->add_flag("--lossless", request.lossless, "SMD numbers that read back bit-exact (QC output)");
+  app->add_option("--fps", request.fps, "Rate glTF/FBX animations are sampled at (30)")
+      ->check(CLI::Range(1.0f, 1000.0f));
+  app->add_option("--rebind", request.rebind,
+                  "One bone per vertex: max-weight, min-error or helpers (default)")
+      ->check(CLI::IsMember({"max-weight", "min-error", "helpers"}));
+  app->add_option("--helper-step", request.helper_step,
+                  "Weight ratio step that groups vertices for helper bones (0.25)")
+      ->check(CLI::Range(0.01f, 1.0f));
+  app->add_option("--max-texture", request.max_texture, "Largest texture side (512)")
+      ->check(CLI::Range(8, 4096));
+  app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
+      ->check(CLI::Range(1, 127));
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -64,26 +84,7 @@ int main(int argc, char** argv) {
       ->required();
   convert->add_option("--to", convert_request.to, "Output kind, when OUT is a folder")
       ->check(CLI::IsMember({"mdl", "qc", "glb", "gltf"}));
-  convert
-      ->add_option("--scale", convert_request.scale,
-                   "Metres per Half-Life unit, both ways (default 0.0254: one inch)")
-      ->check(CLI::PositiveNumber);
-  convert->add_flag("--lossless", convert_request.lossless,
-                    "SMD numbers that read back bit-exact (QC output)");
-  convert->add_option("--fps", convert_request.fps, "Rate glTF/FBX animations are sampled at (30)")
-      ->check(CLI::Range(1.0f, 1000.0f));
-  convert
-      ->add_option("--rebind", convert_request.rebind,
-                   "One bone per vertex: max-weight, min-error or helpers (default)")
-      ->check(CLI::IsMember({"max-weight", "min-error", "helpers"}));
-  convert
-      ->add_option("--helper-step", convert_request.helper_step,
-                   "Weight ratio step that groups vertices for helper bones (0.25)")
-      ->check(CLI::Range(0.01f, 1.0f));
-  convert->add_option("--max-texture", convert_request.max_texture, "Largest texture side (512)")
-      ->check(CLI::Range(8, 4096));
-  convert->add_option("--max-bones", convert_request.max_bones, "Bone limit to fit (127)")
-      ->check(CLI::Range(1, 127));
+  add_conversion_options(convert, convert_request);
   convert->add_option("--qc-fragment", convert_request.qc_fragment,
                       "QC commands for the converted model (default: <input>.qci beside it)");
 
@@ -105,12 +106,7 @@ int main(int argc, char** argv) {
   batch->add_option("--to", batch_request.to, "Output kind")
       ->required()
       ->check(CLI::IsMember({"mdl", "glb", "gltf", "qc"}));
-  batch
-      ->add_option("--scale", batch_request.scale,
-                   "Metres per Half-Life unit for glTF output (default 0.0254: one inch)")
-      ->check(CLI::PositiveNumber);
-  batch->add_flag("--lossless", batch_request.lossless,
-                  "SMD numbers that read back bit-exact (QC output)");
+  add_conversion_options(batch, batch_request.convert);
   batch->add_option("-j,--jobs", batch_request.jobs, "Files converted at once (default: cores)")
       ->check(CLI::Range(1u, 1024u));
   batch->add_flag("-q,--quiet", batch_request.quiet, "No progress or summary; failures only");

@@ -228,3 +228,17 @@ TEST(Batch, OutputFolderInsideTheInputIsNotAnInput) {
     EXPECT_NE(file["input"].get<std::string>().rfind("out/", 0), 0u) << file["input"];
   EXPECT_EQ(report["totals"]["converted"], 0) << second.output;
 }
+
+TEST(Batch, TakesTheOptionsOfConvert) {
+  const fs::path dir = gb::test::scratch_dir("batch_options");
+  fs::create_directories(dir / "in");
+  fs::copy_file(gb::test::source_dir() / "fixtures/blender/character.glb", dir / "in/hero.glb");
+  RunResult run =
+      run_batch(dir / "in", dir / "out", "--to mdl -q --max-texture 64 --rebind max-weight");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const RunResult info = gb::test::run_cli("info " + quoted(dir / "out/hero.mdl"));
+  EXPECT_NE(info.output.find("64x64"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("bones: 17"), std::string::npos) << "no helper bones: " << info.output;
+  RunResult bad = run_batch(dir / "in", dir / "out2", "--to mdl --rebind nearest");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
