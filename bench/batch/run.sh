@@ -6,7 +6,9 @@
 # were really free: other work on the machine skews the figures.
 #
 #   bench/batch/run.sh [goldbridge binary] [copies of corpus/mdl] [--to kind]
-#   GOLDBRIDGE_CORPUS=... overrides ../shared/corpus; QC=1 adds one copy of hl-sources.
+#   GOLDBRIDGE_CORPUS=... overrides ../shared/corpus; QC=1 adds one copy of hl-sources;
+#   MODERN=1 adds the corpus glTF/FBX/OBJ samples and fixtures/blender (with --to mdl: the
+#   whole glTF/FBX/OBJ -> Half-Life pipeline).
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -22,6 +24,10 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/in"
 for i in $(seq -w 1 "$copies"); do ln -s "$corpus/mdl" "$work/in/mdl_$i"; done
 if [ "${QC:-0}" = 1 ]; then ln -s "$corpus/hl-sources" "$work/in/hl-sources"; fi
+if [ "${MODERN:-0}" = 1 ]; then
+  for kind in gltf fbx obj; do ln -s "$corpus/$kind" "$work/in/$kind"; done
+  ln -s "$root/fixtures/blender" "$work/in/blender"
+fi
 
 echo "load before: $(uptime)"
 base=""
