@@ -12,11 +12,13 @@
 #
 # Environment: ASSIMP (default: assimp from PATH), RUNS (default 20), WARMUP (default 3),
 # CORPUS (default: ../shared/corpus beside the project), OUT (results folder, default: a new
-# temporary folder; hyperfine JSON and Markdown tables are left there).
+# temporary folder; hyperfine JSON and Markdown tables are left there), PIPELINE (the
+# convert_pipeline bench executable, built with GOLDBRIDGE_BENCH=ON: timed too when given).
 #
 # (a) `goldbridge convert MODEL X.glb` against `assimp info MODEL` (import + assimp's default
 #     post-processing + printing) and `assimp info -r MODEL` (raw import alone).
-#     Goal: ours / assimp <= 1.0.
+#     Goal: ours / assimp <= 1.0. `goldbridge --help` is timed too: the start-up part of
+#     every goldbridge run (dynamic loading and the libraries' static initialisers).
 # (b) `goldbridge decompile MODEL DIR` against `mdldec MODEL DIR`, both into an emptied folder.
 #     Goal: ours / mdldec <= 0.5.
 set -euo pipefail
@@ -25,7 +27,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 
 if [[ $# -lt 1 ]]; then
-  sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 goldbridge="$(realpath "$1")"
@@ -33,6 +35,8 @@ mdldec="${2:-${MDLDEC:-}}"
 corpus="${CORPUS:-$root/../shared/corpus}"
 model="$(realpath "${3:-$corpus/mdl/ns/player/soldier/soldier.mdl}")"
 assimp="${ASSIMP:-$(command -v assimp || true)}"
+pipeline="${PIPELINE:-}"
+[[ -z "$pipeline" ]] || pipeline="$(realpath "$pipeline")"
 runs="${RUNS:-20}"
 warmup="${WARMUP:-3}"
 out="${OUT:-$(mktemp -d /tmp/goldbridge-bench-convert.XXXXXX)}"
@@ -57,11 +61,15 @@ echo "== (a) goldbridge convert vs assimp info   load: $(uptime | sed 's/.*load 
 if [[ -z "$assimp" ]]; then
   echo "assimp not found (Debian assimp-utils): skipping (a)"
 else
-  hyperfine --warmup "$warmup" --runs "$runs" --export-json "$out/convert.json" \
-    --export-markdown "$out/convert.md" \
-    -n "goldbridge convert" "'$goldbridge' convert '$model' '$out/model.glb'" \
-    -n "assimp info" "'$assimp' info '$model'" \
+  commands=(-n "goldbridge convert" "'$goldbridge' convert '$model' '$out/model.glb'"
+    -n "assimp info" "'$assimp' info '$model'"
     -n "assimp info -r" "'$assimp' info '$model' -r"
+    -n "goldbridge --help" "'$goldbridge' --help")
+  if [[ -n "$pipeline" ]]; then
+    commands+=(-n "convert_pipeline" "'$pipeline' '$model' '$out/pipeline.glb'")
+  fi
+  hyperfine --warmup "$warmup" --runs "$runs" --export-json "$out/convert.json" \
+    --export-markdown "$out/convert.md" "${commands[@]}"
   ours="$(mean "$out/convert.json" 0)"
   info="$(mean "$out/convert.json" 1)"
   raw="$(mean "$out/convert.json" 2)"
@@ -73,6 +81,14 @@ else
     "$(ratio "$(cpu "$out/convert.json" 0)" "$(cpu "$out/convert.json" 1)") cpu  (goal <= 1.0)"
   echo "ratio ours / assimp info -r = $(ratio "$ours" "$raw") wall," \
     "$(ratio "$(cpu "$out/convert.json" 0)" "$(cpu "$out/convert.json" 2)") cpu  (goal <= 1.0)"
+  echo "startup alone (goldbridge --help: dynamic loading, static initialisers):" \
+    "$(ms "$(mean "$out/convert.json" 3)") wall, $(ms "$(cpu "$out/convert.json" 3)") cpu"
+  if [[ -n "$pipeline" ]]; then
+    echo "convert_pipeline (the same conversion without the command's start-up):" \
+      "$(ms "$(mean "$out/convert.json" 4)") wall, $(ms "$(cpu "$out/convert.json" 4)") cpu;" \
+      "/ assimp info = $(ratio "$(mean "$out/convert.json" 4)" "$info") wall," \
+      "$(ratio "$(cpu "$out/convert.json" 4)" "$(cpu "$out/convert.json" 1)") cpu"
+  fi
 fi
 
 # (b) decompile vs mdldec.
