@@ -6,6 +6,7 @@
 #include "core/error.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -137,6 +138,10 @@ public:
     auto [stop, ec] = std::from_chars(start, end_, value);
     if (ec != std::errc() || stop == start || (stop < end_ && !is_space(*stop)))
       fail_expected(what);
+    // from_chars accepts "nan" and "inf"; neither is a position, angle or texture coordinate.
+    if (!std::isfinite(value))
+      fail(column(), std::string("expected ") + what + ", found '" + std::string(peek()) +
+                         "' (not a finite number)");
     p_ = stop;
     return value;
   }
