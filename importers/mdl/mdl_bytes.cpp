@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 
+#include <cmath>
+
 namespace gb::mdl_read {
 
 namespace {
@@ -43,6 +45,14 @@ void Bytes::check_range(int64_t offset, int64_t count, int64_t item_size,
                        " x " + std::to_string(item_size) +
                        " bytes there run past the end of the file (" + std::to_string(size()) +
                        " bytes)");
+}
+
+void Bytes::check_finite(int64_t at, std::span<const float> values, const std::string& what) const {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      fail(at + int64_t(4 * i), what + "[" + std::to_string(i) + "] is " +
+                                    (std::isnan(values[i]) ? "NaN" : "infinite") +
+                                    ", not a finite number");
 }
 
 std::span<const uint16_t> Bytes::items_from(int64_t offset, const Field& field) const {

@@ -49,6 +49,10 @@ public:
     return values;
   }
 
+  // Fails naming the first value of `values` (stored from `at` on, 4 bytes each) that is NaN
+  // or infinite: no float from a file may reach the transforms as one.
+  void check_finite(int64_t at, std::span<const float> values, const std::string& what) const;
+
   // The file from `offset` to its end as 16-bit little-endian items (any byte alignment).
   std::span<const uint16_t> items_from(int64_t offset, const Field& field) const;
 

@@ -18,6 +18,13 @@ namespace gb::mdl_read {
 #name, int64_t(offsetof(::gb::mdl::Header, name))                                              \
   }
 
+// Bytes::check_finite for one stored vector.
+inline void check_finite(const Bytes& file, int64_t at, const mdl::Vec3& v,
+                         const std::string& what) {
+  const float xyz[3] = {v.x, v.y, v.z};
+  file.check_finite(at, xyz, what);
+}
+
 // The header of an IDST file after ident, version and length were checked.
 mdl::Header read_studio_header(const Bytes& file);
 

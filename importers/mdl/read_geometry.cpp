@@ -17,8 +17,11 @@ std::vector<glm::vec3> read_points(const Bytes& file, int64_t offset, int64_t co
                                    const Field& field) {
   std::vector<glm::vec3> points;
   points.reserve(size_t(count));
-  for (const mdl::Vec3& v : file.read_array<mdl::Vec3>(offset, count, field))
+  for (const mdl::Vec3& v : file.read_array<mdl::Vec3>(offset, count, field)) {
+    const int64_t at = offset + int64_t(points.size() * sizeof(mdl::Vec3));
+    check_finite(file, at, v, field.name + " entry " + std::to_string(points.size()));
     points.emplace_back(v.x, v.y, v.z);
+  }
   return points;
 }
 

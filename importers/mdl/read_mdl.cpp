@@ -1,6 +1,7 @@
 // Finding a model's companion files next to it: nameT.mdl and nameNN.mdl.
 #include "importers/mdl/mdl_reader.h"
 
+#include "core/error.h"
 #include "formats/mdl/mdl_layout.h"
 
 #include <cstring>
@@ -22,7 +23,10 @@ struct Loaded {
 Loaded load_companion(const fs::path& dir, const std::string& wanted, const FileSource& files) {
   const std::optional<fs::path> found = files.find(dir, wanted);
   if (!found) return Loaded{(dir / wanted).string(), {}};
-  return Loaded{found->string(), files.read(*found)};
+  Loaded loaded{found->string(), files.read(*found)};
+  // Empty bytes mean "not there" to parse_mdl_files; a file that is there but empty is damage.
+  if (loaded.bytes.empty()) fail_at_byte(loaded.name, 0, "the file is empty (0 bytes)");
+  return loaded;
 }
 
 // The few header fields that say which companions to look for; zero when the file is too

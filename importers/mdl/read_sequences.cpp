@@ -79,6 +79,10 @@ compiled::Sequence read_sequence(const Bytes& file, const mdl::Header& h, size_t
   compiled::Sequence seq;
   seq.name = fixed_name(d.label);
   const std::string label = std::to_string(index) + " '" + seq.name + "'";
+  const float fps[1] = {d.fps};
+  file.check_finite(GB_SEQ_FIELD(fps).at, fps, "sequence " + label + " fps");
+  check_finite(file, GB_SEQ_FIELD(linearmovement).at, d.linearmovement,
+               "sequence " + label + " linearmovement");
   seq.fps = d.fps;
   seq.flags = d.flags;
   seq.activity = d.activity;

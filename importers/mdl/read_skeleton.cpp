@@ -34,6 +34,10 @@ void read_bones(const Bytes& file, const mdl::Header& h, compiled::Model& model)
                 at_index("bone", i) + " '" + bone.name + "': parent " + std::to_string(r.parent) +
                     " does not precede it (parents come first; a cycle or forward reference)");
     bone.parent = r.parent;
+    file.check_finite(at + int64_t(offsetof(mdl::Bone, value)), r.value,
+                      at_index("bone", i) + " value");
+    file.check_finite(at + int64_t(offsetof(mdl::Bone, scale)), r.scale,
+                      at_index("bone", i) + " scale");
     for (size_t c = 0; c < 6; ++c) {
       const int32_t ctl = r.bonecontroller[c];
       if (ctl < -1 || ctl >= h.numbonecontrollers)
@@ -67,6 +71,10 @@ void read_hitboxes(const Bytes& file, const mdl::Header& h, compiled::Model& mod
   for (size_t i = 0; i < raw.size(); ++i) {
     const int64_t at = h.hitboxindex + int64_t(i * sizeof(mdl::Hitbox));
     check_bone(file, at, at_index("hitbox", i), raw[i].bone, model.bones.size());
+    check_finite(file, at + int64_t(offsetof(mdl::Hitbox, bbmin)), raw[i].bbmin,
+                 at_index("hitbox", i) + " bbmin");
+    check_finite(file, at + int64_t(offsetof(mdl::Hitbox, bbmax)), raw[i].bbmax,
+                 at_index("hitbox", i) + " bbmax");
     model.hitboxes.push_back(
         compiled::Hitbox{raw[i].bone, raw[i].group, vec(raw[i].bbmin), vec(raw[i].bbmax)});
   }
@@ -81,6 +89,8 @@ void read_attachments(const Bytes& file, const mdl::Header& h, compiled::Model& 
     const int64_t at = h.attachmentindex + int64_t(i * sizeof(mdl::Attachment));
     check_bone(file, at + int64_t(offsetof(mdl::Attachment, bone)), at_index("attachment", i),
                raw[i].bone, model.bones.size());
+    check_finite(file, at + int64_t(offsetof(mdl::Attachment, org)), raw[i].org,
+                 at_index("attachment", i) + " org");
     model.attachments.push_back(
         compiled::Attachment{fixed_name(raw[i].name), raw[i].bone, vec(raw[i].org)});
   }
