@@ -80,9 +80,22 @@ BmpHeader read_header(std::string_view bytes, const std::string& file) {
   return h;
 }
 
+// The longest texture side accepted: the largest image any GoldSrc engine loads (Xash3D).
+constexpr int32_t kMaxSide = 8192;
+
 void check_header(const BmpHeader& h, const std::string& file) {
   if (h.width <= 0) fail_at_byte(file, 18, "width " + std::to_string(h.width) + " is not positive");
   if (h.height == 0) fail_at_byte(file, 22, "height is 0");
+  // A side this long is a damaged or hostile header, not a texture (100000 x 1 would still
+  // pass Valve's 640*480-byte limit, then overflow the MDL's 16-bit texture coordinates).
+  if (h.width > kMaxSide)
+    fail_at_byte(file, 18,
+                 "width " + std::to_string(h.width) + " is more than " + std::to_string(kMaxSide) +
+                     " (Xash3D's image limit)");
+  if (h.height > kMaxSide || h.height < -kMaxSide)
+    fail_at_byte(file, 22,
+                 "height " + std::to_string(h.height) + " is more than " +
+                     std::to_string(kMaxSide) + " (Xash3D's image limit)");
   if (h.planes != 1)
     fail_at_byte(file, 26, "plane count " + std::to_string(h.planes) + " (must be 1)");
   if (h.bits_per_pixel != 8 && h.bits_per_pixel != 24 && h.bits_per_pixel != 32)

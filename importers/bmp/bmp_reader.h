@@ -13,8 +13,8 @@
 //  - 32-bit BI_RGB: when every alpha byte is 0 (the usual "unused" byte) alpha becomes 255.
 //  - Refused: no 'BM', truncated headers or palette, pixel array shorter than the header says
 //    (the message says so when the rows are unpadded, as mdldec writes them), width <= 0,
-//    height 0, planes != 1, depths other than 8/24/32, any compression (RLE, bitfields),
-//    more than 256 palette entries in an 8-bit file.
+//    height 0, a side longer than 8192 (Xash3D's image limit), planes != 1, depths other than
+//    8/24/32, any compression (RLE, bitfields), more than 256 palette entries in an 8-bit file.
 // parse_bmp sets Image::name to `file_name` (also used in errors); read_bmp uses the full path
 // in errors and sets Image::name to the file name without folders.
 #pragma once

@@ -184,17 +184,18 @@ TEST(BmpReader, RefusesUnpaddedRowsAndSaysSo) {
 }
 
 TEST(BmpReader, RefusesHugeDimensions) {
+  // Sides above 8192 are refused before the pixel array is measured (bmp_limits_test.cpp).
   std::string bytes = small_bmp();
   put_u32(bytes, 18, 0x7fffffff);
   put_u32(bytes, 22, 0x7fffffff);
-  expect_refused(bytes, "pixel array too short");
+  expect_refused(bytes, "more than 8192");
   std::string negative = small_bmp();
   put_u32(negative, 22, 0x80000000u); // INT32_MIN rows, top-down
-  expect_refused(negative, "pixel array too short");
+  expect_refused(negative, "more than 8192");
   std::string wide24 = make_bmp(2, 1, 24, 0, {std::string(8, '\0')});
   put_u32(wide24, 18, 0x7fffffff);
   put_u32(wide24, 22, 0x7fffffff);
-  expect_refused(wide24, "pixel array too short");
+  expect_refused(wide24, "more than 8192");
 }
 
 TEST(BmpReader, RefusesZeroAndNegativeWidthAndZeroHeight) {
