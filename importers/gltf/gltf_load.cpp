@@ -4,6 +4,7 @@
 #include "importers/gltf/gltf_internal.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace gb::gltf_in {
 namespace {
@@ -26,28 +27,82 @@ void check_required(const Context& ctx) {
 }
 
 struct ImageFailures {
+  const tinygltf::Model* model = nullptr; // as far as tinygltf has filled it
   std::vector<std::string> messages;
 };
+
+// tinygltf hands an image's buffer view to the decoder without checking that the view lies
+// inside its buffer (a view past the end made stb read unmapped memory). Empty when it does.
+std::string view_outside_buffer(const tinygltf::Model& model, int view) {
+  if (view < 0) return {}; // data: URI or external file: tinygltf decoded it into a buffer
+  if (size_t(view) >= model.bufferViews.size())
+    return "buffer view " + std::to_string(view) + " does not exist";
+  const tinygltf::BufferView& v = model.bufferViews[size_t(view)];
+  if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size())
+    return "buffer view " + std::to_string(view) + " names missing buffer " +
+           std::to_string(v.buffer);
+  const size_t size = model.buffers[size_t(v.buffer)].data.size();
+  if (v.byteOffset > size || v.byteLength > size - v.byteOffset)
+    return "buffer view " + std::to_string(view) + " runs past the end of buffer " +
+           std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)";
+  return {};
+}
 
 // Decoding through tinygltf's stb loader, but a picture stb cannot read (WebP, KTX2) only
 // costs that texture instead of the whole file: load_document reports it.
 bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
                 int width, int height, const unsigned char* bytes, int size, void* user) {
+  auto* failures = static_cast<ImageFailures*>(user);
+  const std::string outside = view_outside_buffer(*failures->model, image->bufferView);
+  if (!outside.empty()) {
+    if (err) *err += "image " + std::to_string(index) + ": " + outside + "\n";
+    return false;
+  }
   std::string error;
   if (tinygltf::LoadImageData(image, index, &error, warn, width, height, bytes, size, nullptr))
     return true;
-  auto* failures = static_cast<ImageFailures*>(user);
   failures->messages.push_back("image " + std::to_string(index) + " (" + image->name +
                                ") could not be decoded: " + error);
   image->image.clear();
   image->width = image->height = 0;
-  (void)err;
   return true;
 }
 
 std::string trimmed(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
+}
+
+// In-memory documents see no file system: every external URI is "not found".
+bool no_file_exists(const std::string&, void*) {
+  return false;
+}
+std::string no_expansion(const std::string& path, void*) {
+  return path;
+}
+bool no_file_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  if (err) *err += "external file '" + path + "' is not available (in-memory document)\n";
+  return false;
+}
+bool no_file_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing is not allowed\n";
+  return false;
+}
+
+void report_load(const Context& ctx, bool ok, std::string error) {
+  // A required extension explains a failure better than its consequence (missing buffers).
+  check_required(ctx);
+  // tinygltf's messages about the GLB binary chunk name no object; the chunk is buffer 0.
+  if (error.find("binary size") != std::string::npos ||
+      error.find("BIN Chunk") != std::string::npos)
+    error = "buffer 0 (the BIN chunk): " + error;
+  if (!ok || !error.empty())
+    ctx.fail(error.empty() ? "tinygltf could not read the file" : trimmed(error));
+}
+
+void finish_load(Context& ctx, const std::string& warning, const ImageFailures& failures) {
+  if (!warning.empty()) ctx.warn(trimmed(warning));
+  for (const std::string& message : failures.messages) ctx.warn(message);
 }
 
 } // namespace
@@ -58,19 +113,59 @@ void Context::fail(const std::string& what) const {
 
 void load_document(const std::filesystem::path& path, Context& ctx) {
   tinygltf::TinyGLTF loader;
-  ImageFailures failures;
+  ImageFailures failures{&ctx.model, {}};
   loader.SetImageLoader(&load_image, &failures);
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   std::string error, warning;
   const bool binary = to_lower_ascii(path.extension().string()) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&ctx.model, &error, &warning, path.string())
                          : loader.LoadASCIIFromFile(&ctx.model, &error, &warning, path.string());
-  // A required extension explains a failure better than its consequence (missing buffers).
-  check_required(ctx);
-  if (!ok || !error.empty())
-    ctx.fail(error.empty() ? "tinygltf could not read the file" : trimmed(error));
-  if (!warning.empty()) ctx.warn(trimmed(warning));
-  for (const std::string& message : failures.messages) ctx.warn(message);
+  report_load(ctx, ok, error);
+  finish_load(ctx, warning, failures);
+}
+
+static void load_document_from_memory(std::span<const uint8_t> bytes, Context& ctx) {
+  if (bytes.size() > UINT32_MAX) ctx.fail("larger than 4 GiB");
+  tinygltf::TinyGLTF loader;
+  ImageFailures failures{&ctx.model, {}};
+  loader.SetImageLoader(&load_image, &failures);
+  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
+  loader.SetFsCallbacks({&no_file_exists, &no_expansion, &no_file_read, &no_file_write, nullptr});
+  std::string error, warning;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&ctx.model, &error, &warning, bytes.data(), length)
+             : loader.LoadASCIIFromString(&ctx.model, &error, &warning,
+                                          reinterpret_cast<const char*>(bytes.data()), length, "");
+  report_load(ctx, ok, error);
+  finish_load(ctx, warning, failures);
 }
 
 } // namespace gb::gltf_in
+
+namespace gb {
+
+// The same steps as read_gltf (gltf_reader.cpp), on a document loaded from memory.
+Scene parse_gltf(std::span<const uint8_t> bytes, const std::string& name,
+                 std::vector<std::string>* warnings, const GltfReadOptions& options) {
+  gltf_in::Context ctx;
+  ctx.file = name;
+  gltf_in::load_document_from_memory(bytes, ctx);
+  Scene scene;
+  scene.coordinates = CoordinateSystem{UpAxis::Y, 1.0};
+  const gltf_in::NodeTree tree = gltf_in::build_tree(ctx);
+  const gltf_in::Skeleton skeleton = gltf_in::choose_bones(ctx, tree);
+  scene.bones = gltf_in::make_bones(ctx, tree, skeleton);
+  gltf_in::MaterialTable materials = gltf_in::read_materials(ctx, scene);
+  std::vector<int> mesh_of_node;
+  gltf_in::read_meshes(ctx, tree, skeleton, materials, scene, mesh_of_node);
+  const std::vector<int> animation_of_gltf = gltf_in::read_animations(
+      ctx, tree, skeleton, gltf_in::animation_rates(ctx, options.fps), scene);
+  gltf_in::restore_game_data(ctx, mesh_of_node, animation_of_gltf, scene);
+  scene.warnings = ctx.warnings;
+  if (warnings) warnings->insert(warnings->end(), ctx.warnings.begin(), ctx.warnings.end());
+  return scene;
+}
+
+} // namespace gb

@@ -30,7 +30,9 @@
 
 #include "core/scene.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,5 +44,11 @@ struct GltfReadOptions {
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,
                 const GltfReadOptions& options = {});
+
+// The same from memory: a .glb (recognised by its "glTF" magic) or .gltf JSON text, `name`
+// used in messages. Nothing outside `bytes` is read: buffers and images must be embedded
+// (GLB chunk or data: URI); an external URI is an error naming it.
+Scene parse_gltf(std::span<const uint8_t> bytes, const std::string& name,
+                 std::vector<std::string>* warnings = nullptr, const GltfReadOptions& options = {});
 
 } // namespace gb
