@@ -1,10 +1,19 @@
 # libFuzzer targets (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DGOLDBRIDGE_FUZZ=ON.
 # The whole build then carries AddressSanitizer and UndefinedBehaviorSanitizer.
-foreach(target IN ITEMS smd bmp mdl qc)
+# fuzz/README.md: seeds (fuzz/make_seeds.sh), run commands and the recorded long runs.
+set(fuzz_readers smd bmp mdl qc gltf)
+# Engineer A's Assimp importer (OBJ, FBX) joins when its library exists.
+if(TARGET goldbridge_import_assimp)
+  list(APPEND fuzz_readers assimp)
+endif()
+foreach(target IN LISTS fuzz_readers)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${target} PRIVATE goldbridge_import_${target})
 endforeach()
-target_link_libraries(fuzz_smd PRIVATE goldbridge_import_smd)
-target_link_libraries(fuzz_bmp PRIVATE goldbridge_import_bmp)
-target_link_libraries(fuzz_mdl PRIVATE goldbridge_import_mdl)
-target_link_libraries(fuzz_qc PRIVATE goldbridge_import_qc)
+
+# Every fuzz target at once, for scripts/sanitize.sh.
+add_custom_target(goldbridge_fuzz_targets)
+foreach(target IN LISTS fuzz_readers)
+  add_dependencies(goldbridge_fuzz_targets fuzz_${target})
+endforeach()
