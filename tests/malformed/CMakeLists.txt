@@ -1,0 +1,16 @@
+# Malformed-input suite (issue #7): damaged files generated at run time from fixtures/crate and
+# the corpus, each run through the goldbridge command, which must fail cleanly.
+find_package(nlohmann_json REQUIRED)
+gb_add_test(NAME test_malformed
+  SOURCES
+    malformed_support.cpp
+    mdl_damage.cpp
+    bmp_malformed_test.cpp
+    gltf_malformed_test.cpp
+    mdl_corpus_malformed_test.cpp
+    mdl_malformed_test.cpp
+    parse_gltf_test.cpp
+    qc_malformed_test.cpp
+    smd_malformed_test.cpp
+  LIBS goldbridge_import_gltf goldbridge_mdl_format nlohmann_json::nlohmann_json)
+add_dependencies(test_malformed goldbridge)

@@ -1,0 +1,134 @@
+// Damaged copies of the crate as .glb (compiled and converted here) through `info` and
+// `convert x.glb out/x.mdl`: accessors and buffer views pointing outside their buffers, counts
+// x1000, missing objects, node cycles. Each must fail naming the file and the glTF object
+// ("accessor 3", "buffer view 0"), with status 1 and nothing written.
+#include "core/files.h"
+#include "tests/malformed/malformed_support.h"
+#include "tests/support/test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <functional>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace gb::test;
+using nlohmann::json;
+
+struct Glb {
+  json document;
+  std::string binary; // the BIN chunk
+};
+
+uint32_t u32(const std::string& bytes, size_t at) {
+  uint32_t value;
+  std::memcpy(&value, bytes.data() + at, 4);
+  return value;
+}
+void put32(std::string& out, uint32_t value) {
+  out.append(reinterpret_cast<const char*>(&value), 4);
+}
+
+Glb split_glb(const std::string& bytes) {
+  const uint32_t json_length = u32(bytes, 12);
+  Glb glb{json::parse(bytes.substr(20, json_length)), {}};
+  const size_t bin = 20 + json_length;
+  if (bin + 8 <= bytes.size()) glb.binary = bytes.substr(bin + 8, u32(bytes, bin));
+  return glb;
+}
+
+std::string join_glb(const Glb& glb) {
+  std::string text = glb.document.dump();
+  text.append((4 - text.size() % 4) % 4, ' ');
+  std::string out = "glTF";
+  put32(out, 2);
+  put32(out, uint32_t(12 + 8 + text.size() + (glb.binary.empty() ? 0 : 8 + glb.binary.size())));
+  put32(out, uint32_t(text.size()));
+  out += "JSON" + text;
+  if (!glb.binary.empty()) {
+    put32(out, uint32_t(glb.binary.size()));
+    out += std::string("BIN\0", 4) + glb.binary;
+  }
+  return out;
+}
+
+// The crate converted to .glb once per test program.
+const std::string& crate_glb() {
+  static const std::string bytes = [] {
+    const fs::path dir = scratch_dir("malformed/crate_glb");
+    const std::string qc = quoted((source_dir() / "fixtures/crate/crate.qc").string());
+    const std::string mdl = quoted((dir / "crate.mdl").string());
+    const RunResult compiled = run_cli("compile " + qc + " -q -o " + mdl);
+    const RunResult converted =
+        run_cli("convert " + mdl + " " + quoted((dir / "crate.glb").string()));
+    EXPECT_EQ(converted.exit_code, 0) << compiled.output << converted.output;
+    return converted.exit_code == 0 ? gb::read_file(dir / "crate.glb") : std::string();
+  }();
+  return bytes;
+}
+
+void expect_glb_fails(const std::string& label, const std::function<void(Glb&)>& damage) {
+  ASSERT_FALSE(crate_glb().empty());
+  Glb glb = split_glb(crate_glb());
+  damage(glb);
+  const CaseDirs dirs = case_dirs("gltf/" + label);
+  const fs::path input = dirs.in / (label + ".glb");
+  write_bytes(input, join_glb(glb));
+  expect_clean_failure({label + " info", "info " + quoted(input.string()), input.string(),
+                        Position::kObject, dirs.out});
+  expect_clean_failure(
+      {label + " convert",
+       "convert " + quoted(input.string()) + " " + quoted((dirs.out / (label + ".mdl")).string()),
+       input.string(), Position::kObject, dirs.out});
+}
+
+// The accessor holding the first primitive's positions.
+json& position_accessor(Glb& glb) {
+  const int index = glb.document["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+  return glb.document["accessors"][size_t(index)];
+}
+
+TEST(MalformedGltf, AccessorOutsideItsBuffer) {
+  expect_glb_fails("accessor_offset", [](Glb& g) { position_accessor(g)["byteOffset"] = 1 << 20; });
+  expect_glb_fails("accessor_count_x1000", [](Glb& g) {
+    json& a = position_accessor(g);
+    a["count"] = a["count"].get<int64_t>() * 1000;
+  });
+  expect_glb_fails("accessor_count_huge",
+                   [](Glb& g) { position_accessor(g)["count"] = int64_t(1) << 40; });
+  expect_glb_fails("accessor_view_missing",
+                   [](Glb& g) { position_accessor(g)["bufferView"] = 999; });
+}
+
+TEST(MalformedGltf, BufferViewOutsideItsBuffer) {
+  expect_glb_fails("view_length", [](Glb& g) {
+    for (json& view : g.document["bufferViews"]) view["byteLength"] = 1 << 26;
+  });
+  expect_glb_fails("view_offset", [](Glb& g) {
+    for (json& view : g.document["bufferViews"]) view["byteOffset"] = uint32_t(1) << 31;
+  });
+  expect_glb_fails("view_buffer_missing", [](Glb& g) {
+    for (json& view : g.document["bufferViews"]) view["buffer"] = 7;
+  });
+  expect_glb_fails("buffer_longer_than_chunk",
+                   [](Glb& g) { g.document["buffers"][0]["byteLength"] = g.binary.size() * 1000; });
+  expect_glb_fails("binary_chunk_truncated", [](Glb& g) { g.binary.resize(g.binary.size() / 2); });
+  expect_glb_fails("binary_chunk_truncated_aligned",
+                   [](Glb& g) { g.binary.resize(g.binary.size() / 8 * 4); });
+}
+
+TEST(MalformedGltf, NodeCycles) {
+  expect_glb_fails("node_cycle", [](Glb& g) {
+    json& nodes = g.document["nodes"];
+    nodes[0]["children"] = json::array({1});
+    nodes[1]["children"] = json::array({0});
+  });
+  expect_glb_fails("node_own_child",
+                   [](Glb& g) { g.document["nodes"][0]["children"] = json::array({0}); });
+}
+
+} // namespace

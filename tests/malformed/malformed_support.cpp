@@ -1,0 +1,76 @@
+#include "tests/malformed/malformed_support.h"
+
+#include "core/files.h"
+#include "tests/support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+namespace gb::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A hang is a failure too: the command is killed after this many seconds (sanitized builds
+// are slower, but no case needs more than a second there).
+constexpr int kTimeoutSeconds = 20;
+
+std::string escaped_for_regex(const std::string& text) {
+  static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
+  return std::regex_replace(text, special, R"(\$&)");
+}
+
+std::regex position_pattern(const std::string& file, Position position) {
+  const std::string name = escaped_for_regex(file);
+  switch (position) {
+  case Position::kLine:
+    return std::regex(name + R"(:\d+(:\d+)?:)");
+  case Position::kByte:
+    return std::regex(name + R"(: byte \d+)");
+  case Position::kObject:
+    return std::regex(
+        name +
+        R"([^\n]*\b(accessor|buffer view|bufferView|buffer|image|texture|mesh|node)( |\[)\d+)");
+  case Position::kNone:
+    break;
+  }
+  return std::regex(name);
+}
+
+} // namespace
+
+void expect_clean_failure(const MalformedCase& c) {
+  SCOPED_TRACE(c.label);
+  ASSERT_FALSE(cli_path().empty()) << "GOLDBRIDGE_CLI is not set";
+  const RunResult run = run_shell("timeout -k 5 " + std::to_string(kTimeoutSeconds) + " " +
+                                  quoted(cli_path().string()) + " " + c.arguments);
+  EXPECT_NE(run.exit_code, 124) << "hung (killed after " << kTimeoutSeconds << " s)";
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const std::string file_name = fs::path(c.file).filename().string();
+  EXPECT_TRUE(std::regex_search(run.output, position_pattern(file_name, c.position)))
+      << "the message does not name " << file_name << " and where: " << run.output;
+  EXPECT_EQ(run.output.find("Sanitizer"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("runtime error"), std::string::npos) << run.output;
+  if (!c.output_dir.empty())
+    for (const auto& entry : fs::recursive_directory_iterator(c.output_dir))
+      ADD_FAILURE() << "left behind in the output folder: " << entry.path();
+}
+
+CaseDirs case_dirs(const std::string& name) {
+  const fs::path root = scratch_dir("malformed/" + name);
+  CaseDirs dirs{root / "in", root / "out"};
+  fs::create_directories(dirs.in);
+  fs::create_directories(dirs.out);
+  return dirs;
+}
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+} // namespace gb::test
