@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-
-#include <OpenImageIO/filter.h>
 
 namespace gb {
 namespace {
@@ -15,9 +12,29 @@ struct Taps {
   std::vector<float> weights;
 };
 
-struct FilterFree {
-  void operator()(OIIO::Filter1D* f) const { OIIO::Filter1D::destroy(f); }
-};
+// The two filters, written out rather than taken from OpenImageIO's Filter1D: linking
+// libOpenImageIO_Util costs every goldbridge run about 10 M instructions at start-up (its
+// string table is built and cleared when the library loads), more than a whole small
+// conversion. They are the textbook kernels OIIO implements too (the tests hold the result
+// against ImageBufAlgo::resize).
+constexpr double kPi = 3.14159265358979323846;
+
+// Lanczos with a = 3: sinc(x) * sinc(x / 3) for |x| < 3.
+double lanczos3(double x) {
+  x = std::abs(x);
+  if (x >= 3.0) return 0.0;
+  if (x < 1e-6) return 1.0;
+  const double px = kPi * x;
+  return 3.0 * std::sin(px) * std::sin(px / 3.0) / (px * px);
+}
+
+// Catmull-Rom (the cubic with B = 0, C = 1/2), |x| < 2.
+double catmull_rom(double x) {
+  x = std::abs(x);
+  if (x >= 2.0) return 0.0;
+  if (x < 1.0) return (1.5 * x - 2.5) * x * x + 1.0;
+  return ((-0.5 * x + 2.5) * x - 4.0) * x + 2.0;
+}
 
 std::vector<Taps> axis_taps(int src_size, int dst_size) {
   std::vector<Taps> taps(static_cast<size_t>(dst_size));
@@ -30,10 +47,10 @@ std::vector<Taps> axis_taps(int src_size, int dst_size) {
   // which passes through the source texels and keeps ramps straight (resize's
   // blackman-harris, sized in output texels, rounds towards the nearest source texel).
   const bool shrinking = dst_size < src_size;
-  const std::unique_ptr<OIIO::Filter1D, FilterFree> filter(
-      OIIO::Filter1D::create(shrinking ? "lanczos3" : "catmull-rom", shrinking ? 6.0f : 4.0f));
+  double (*const filter)(double) = shrinking ? lanczos3 : catmull_rom;
+  const double half_width = shrinking ? 3.0 : 2.0;
   const double scale = shrinking ? double(dst_size) / double(src_size) : 1.0;
-  const double radius = filter->width() / 2.0 / scale; // in source texels
+  const double radius = half_width / scale; // in source texels
   for (int d = 0; d < dst_size; ++d) {
     // In source coordinates, where texel i spans [i, i + 1).
     const double centre = (d + 0.5) * double(src_size) / double(dst_size);
@@ -43,9 +60,7 @@ std::vector<Taps> axis_taps(int src_size, int dst_size) {
     t.first = first;
     double total = 0.0;
     for (int i = first; i <= last; ++i) {
-      // A filter is defined within its width only (past it the formulas do not stop at 0).
-      const double x = (i + 0.5 - centre) * scale;
-      const float w = std::abs(x) < filter->width() / 2.0 ? (*filter)(float(x)) : 0.0f;
+      const float w = float(filter((i + 0.5 - centre) * scale));
       t.weights.push_back(w);
       total += w;
     }

@@ -12,7 +12,7 @@
 namespace gb {
 
 // `src` holds src_width * src_height texels of 4 floats, row-major. Each axis is filtered
-// with one of OpenImageIO's filters: lanczos3 of width 6 output texels when shrinking (what
+// with the filters OpenImageIO's resize uses: lanczos3 of width 6 output texels when shrinking (what
 // ImageBufAlgo::resize uses, and the same result away from the borders), catmull-rom of
 // width 4 source texels when growing; an axis that keeps its size is copied. Taps outside
 // the image are left out and the others renormalised.
