@@ -116,6 +116,11 @@ void load_document(const std::filesystem::path& path, Context& ctx) {
   ImageFailures failures{&ctx.model, {}};
   loader.SetImageLoader(&load_image, &failures);
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
+  // Set through the library, not left to the header's inline default: in the clang
+  // (sanitizer) build that default was read as garbage by Debian's gcc-built libtinygltf,
+  // which then jumped onto the stack.
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile,
+                         &tinygltf::WriteWholeFile, nullptr});
   std::string error, warning;
   const bool binary = to_lower_ascii(path.extension().string()) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&ctx.model, &error, &warning, path.string())
