@@ -33,7 +33,12 @@ for target in "$build"/fuzz/fuzz_*; do
   echo "fuzz_$name: $seconds s on $(find "$seeds/$name" -type f | wc -l) seeds"
   # New units go to fuzz-work (the first folder); -timeout makes a hang a finding. The final
   # stats line is kept, the rest of libFuzzer's progress is not.
+  # libassimp leaks on some damaged FBX files (inside the library, reported upstream-side in
+  # fuzz/README.md); our own code is leak-checked by every other target and the suite.
+  leaks=1
+  [ "$name" != assimp ] || leaks=0
   if ! "$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
+      -detect_leaks="$leaks" \
       -artifact_prefix="$build/fuzz-findings/$name-" "$build/fuzz-work/$name" "$seeds/$name" \
       >"$build/fuzz-work/$name.log" 2>&1; then
     tail -n 60 "$build/fuzz-work/$name.log"

@@ -1,7 +1,6 @@
 // Corpus models with companions (mdl/assimp-hl1: man.mdl + manT.mdl + man01.mdl, and
 // duplicate_sequence_groups.mdl + its 01..09 group files), damaged in the main file or in a
-// companion, through `info` and `convert x.mdl out/x.glb`: each must fail naming the damaged
-// file and a byte, with status 1 and nothing written.
+// companion, through `info`: each must fail naming the damaged file and a byte, status 1.
 #include "core/files.h"
 #include "tests/malformed/malformed_support.h"
 #include "tests/malformed/mdl_damage.h"
@@ -33,12 +32,10 @@ void expect_each_fails(const std::string& group, const FileSet& set, size_t targ
     const fs::path main = dirs.in / set[0].first;
     const std::string blamed = set[target].first;
     const Position position = damaged.bytes.empty() ? Position::kNone : Position::kByte;
+    // `info` only: convert loads through the same reader, and mdl_malformed_test.cpp already
+    // checks that a failed convert writes nothing (this halves the suite's time under ASan).
     expect_clean_failure(
         {damaged.label + " info", "info " + quoted(main.string()), blamed, position, dirs.out});
-    expect_clean_failure(
-        {damaged.label + " convert",
-         "convert " + quoted(main.string()) + " " + quoted((dirs.out / "model.glb").string()),
-         blamed, position, dirs.out});
   }
 }
 
