@@ -37,7 +37,8 @@ for target in "$build"/fuzz/fuzz_*; do
   # fuzz/README.md); our own code is leak-checked by every other target and the suite.
   leaks=1
   [ "$name" != assimp ] || leaks=0
-  if ! "$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=$leaks}" \
+      "$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
       -detect_leaks="$leaks" \
       -artifact_prefix="$build/fuzz-findings/$name-" "$build/fuzz-work/$name" "$seeds/$name" \
       >"$build/fuzz-work/$name.log" 2>&1; then
