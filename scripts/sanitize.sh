@@ -14,7 +14,10 @@ build="${GOLDBRIDGE_SANITIZE_BUILD_DIR:-build-sanitize}"
 corpus="${GOLDBRIDGE_CORPUS:-../shared/corpus}"
 seconds="${GOLDBRIDGE_FUZZ_SECONDS:-20}"
 
+# -O1 -g1: what the sanitizers need for useful reports (line tables, frames), at about half
+# the compile time of -O2 -g, which keeps the whole of CI well under 30 minutes.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DGOLDBRIDGE_FUZZ=ON -DGOLDBRIDGE_TESTS=ON -DGOLDBRIDGE_BENCH=OFF
 cmake --build "$build" -j "$(nproc)" --target goldbridge test_malformed goldbridge_fuzz_targets
 
