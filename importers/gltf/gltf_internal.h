@@ -32,6 +32,11 @@ struct Context {
 // Parses the file (tinygltf), refuses required extensions we cannot serve.
 void load_document(const std::filesystem::path& path, Context& ctx);
 
+// ---- gltf_reader.cpp ----
+// Every step after loading: skeleton, materials, meshes, animations, goldbridge extras.
+Scene scene_of_document(Context& ctx, std::vector<std::string>* warnings,
+                        const GltfReadOptions& options);
+
 // ---- gltf_accessors.cpp ----
 struct AccessorData {
   int components = 0; // per element (VEC3 = 3, MAT4 = 16)

@@ -151,26 +151,12 @@ static void load_document_from_memory(std::span<const uint8_t> bytes, Context& c
 
 namespace gb {
 
-// The same steps as read_gltf (gltf_reader.cpp), on a document loaded from memory.
 Scene parse_gltf(std::span<const uint8_t> bytes, const std::string& name,
                  std::vector<std::string>* warnings, const GltfReadOptions& options) {
   gltf_in::Context ctx;
   ctx.file = name;
   gltf_in::load_document_from_memory(bytes, ctx);
-  Scene scene;
-  scene.coordinates = CoordinateSystem{UpAxis::Y, 1.0};
-  const gltf_in::NodeTree tree = gltf_in::build_tree(ctx);
-  const gltf_in::Skeleton skeleton = gltf_in::choose_bones(ctx, tree);
-  scene.bones = gltf_in::make_bones(ctx, tree, skeleton);
-  gltf_in::MaterialTable materials = gltf_in::read_materials(ctx, scene);
-  std::vector<int> mesh_of_node;
-  gltf_in::read_meshes(ctx, tree, skeleton, materials, scene, mesh_of_node);
-  const std::vector<int> animation_of_gltf = gltf_in::read_animations(
-      ctx, tree, skeleton, gltf_in::animation_rates(ctx, options.fps), scene);
-  gltf_in::restore_game_data(ctx, mesh_of_node, animation_of_gltf, scene);
-  scene.warnings = ctx.warnings;
-  if (warnings) warnings->insert(warnings->end(), ctx.warnings.begin(), ctx.warnings.end());
-  return scene;
+  return gltf_in::scene_of_document(ctx, warnings, options);
 }
 
 } // namespace gb
