@@ -6,7 +6,7 @@
 #   GOLDBRIDGE_CORPUS       the shared corpus (default ../shared/corpus; relative = from the root)
 #   GOLDBRIDGE_FUZZ_SECONDS time per fuzz target (default 20)
 #   GOLDBRIDGE_SANITIZE_BUILD_DIR  build folder (default build-sanitize)
-#   GOLDBRIDGE_FUZZ_SKIP    fuzz targets not run (default "assimp", see below)
+#   GOLDBRIDGE_FUZZ_REPLAY  fuzz targets that only replay their seeds (default "assimp", see below)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -31,18 +31,21 @@ seeds="$build/fuzz-seeds"
 bash fuzz/make_seeds.sh "$corpus" "$seeds" >/dev/null
 rm -rf "$build/fuzz-work" "$build/fuzz-findings"
 mkdir -p "$build/fuzz-findings"
-# Targets left out (space-separated names). assimp by default: Debian's libassimp aborts on an
-# ai_assert in its FBX binary tokenizer within seconds (fuzz/README.md), which no code of ours
-# can catch; GOLDBRIDGE_FUZZ_SKIP= runs it too.
-skip=" ${GOLDBRIDGE_FUZZ_SKIP-assimp} "
+# Targets that only replay their seeds (-runs=0: every seed once, no mutation), so that they
+# run in CI with no random outcome. assimp by default: Debian's libassimp aborts on an
+# ai_assert in its FBX binary tokenizer on mutated input within seconds (fuzz/README.md),
+# which no code of ours can catch; GOLDBRIDGE_FUZZ_REPLAY= mutates it too.
+replay=" ${GOLDBRIDGE_FUZZ_REPLAY-assimp} "
 for target in "$build"/fuzz/fuzz_*; do
   name="${target##*/fuzz_}"
-  if [[ "$skip" == *" $name "* ]]; then
-    echo "fuzz_$name: skipped (GOLDBRIDGE_FUZZ_SKIP)"
-    continue
-  fi
   mkdir -p "$build/fuzz-work/$name"
-  echo "fuzz_$name: $seconds s on $(find "$seeds/$name" -type f | wc -l) seeds"
+  if [[ "$replay" == *" $name "* ]]; then
+    mode=(-runs=0)
+    echo "fuzz_$name: replaying $(find "$seeds/$name" -type f | wc -l) seeds"
+  else
+    mode=(-max_total_time="$seconds" "$build/fuzz-work/$name")
+    echo "fuzz_$name: $seconds s on $(find "$seeds/$name" -type f | wc -l) seeds"
+  fi
   # New units go to fuzz-work (the first folder); -timeout makes a hang a finding. The final
   # stats line is kept, the rest of libFuzzer's progress is not.
   # libassimp leaks on some damaged FBX files (inside the library, reported upstream-side in
@@ -50,9 +53,8 @@ for target in "$build"/fuzz/fuzz_*; do
   leaks=1
   [ "$name" != assimp ] || leaks=0
   if ! ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=$leaks}" \
-      "$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
-      -detect_leaks="$leaks" \
-      -artifact_prefix="$build/fuzz-findings/$name-" "$build/fuzz-work/$name" "$seeds/$name" \
+      "$target" "${mode[@]}" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
+      -detect_leaks="$leaks" -artifact_prefix="$build/fuzz-findings/$name-" "$seeds/$name" \
       >"$build/fuzz-work/$name.log" 2>&1; then
     tail -n 60 "$build/fuzz-work/$name.log"
     echo "fuzz_$name found a crash: $(ls "$build/fuzz-findings")" >&2
