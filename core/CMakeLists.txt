@@ -1,4 +1,5 @@
 add_library(goldbridge_core STATIC
+  child_process.cpp
   coordinates.cpp
   error.cpp
   file_source.cpp

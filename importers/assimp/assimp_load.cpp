@@ -2,9 +2,12 @@
 // found below the model's folder ignoring case, nothing at all when reading from memory.
 #include "importers/assimp/assimp_internal.h"
 
+#include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "importers/assimp/fbx_binary_check.h"
 
+#include <chrono>
 #include <optional>
 
 #include <assimp/IOSystem.hpp>
@@ -118,17 +121,47 @@ std::string utf8_from_utf16(std::string bytes) {
   return out;
 }
 
-const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const std::string& name,
-                          Context& ctx) {
+namespace {
+
+// Hostile files make Debian's libassimp abort (an ai_assert in the binary FBX tokenizer) or
+// hang, which would end goldbridge (or every file of a batch). Each import is first run in a
+// child process; only when that one ends by itself does the real import run here.
+constexpr std::chrono::milliseconds import_time_limit{120'000};
+
+const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes,
+                                const std::string& name, const Context& ctx) {
   // One node per FBX model instead of a chain of "$AssimpFbx$" pivot helpers, so that bones
   // are the artist's nodes (the pivots are baked into the node transforms and the keys).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  importer.SetIOHandler(new ModelFiles(name, utf8_from_utf16(std::move(bytes)), ctx));
+  importer.SetIOHandler(new ModelFiles(name, bytes, ctx));
   const unsigned steps = aiProcess_Triangulate | aiProcess_SortByPType |
                          aiProcess_GenSmoothNormals | aiProcess_ValidateDataStructure;
+  return importer.ReadFile(name, steps);
+}
+
+void check_assimp_survives(const std::string& bytes, const std::string& name, const Context& ctx) {
+  const ChildOutcome trial = run_in_child(
+      [&] {
+        Assimp::Importer importer;
+        return read_with_assimp(importer, bytes, name, ctx) ? 0 : 1;
+      },
+      import_time_limit);
+  if (trial.end == ChildOutcome::End::Signalled || trial.end == ChildOutcome::End::TimedOut)
+    ctx.fail("Assimp cannot read it: the import was stopped by " +
+             describe_child_end(trial, import_time_limit) + " (a damaged or hostile file)");
+}
+
+} // namespace
+
+const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const std::string& name,
+                          Context& ctx) {
+  bytes = utf8_from_utf16(std::move(bytes));
+  if (is_binary_fbx(bytes))
+    if (const std::string problem = binary_fbx_problem(bytes); !problem.empty()) ctx.fail(problem);
+  check_assimp_survives(bytes, name, ctx);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(name, steps);
+    scene = read_with_assimp(importer, bytes, name, ctx);
   } catch (const std::exception& e) {
     ctx.fail(std::string("Assimp failed: ") + e.what());
   }

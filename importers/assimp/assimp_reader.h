@@ -32,7 +32,9 @@
 // Dropped with one warning each: blend shapes, morph and mesh animations, node scale, vertex
 // colours. UTF-16 text (OBJ, MTL with a byte order mark) is read as UTF-8.
 // Errors (Assimp's own message, e.g. for FBX older than 2011; no meshes; damaged references)
-// are gb::Error naming the file.
+// are gb::Error naming the file. A binary FBX whose record or property lengths run past their
+// parent is refused at that byte before Assimp sees it, and every import runs first in a child
+// process: when Assimp crashes or hangs there (120 s) the file is refused and goldbridge lives.
 #pragma once
 
 #include "core/scene.h"

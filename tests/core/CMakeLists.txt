@@ -1,3 +1,4 @@
 gb_add_test(NAME test_core
-  SOURCES coordinates_test.cpp math_test.cpp files_test.cpp linear_movement_test.cpp
+  SOURCES child_process_test.cpp coordinates_test.cpp math_test.cpp files_test.cpp
+    linear_movement_test.cpp
   LIBS goldbridge_core)

@@ -6,6 +6,7 @@ gb_add_test(NAME test_malformed
     malformed_support.cpp
     mdl_damage.cpp
     bmp_malformed_test.cpp
+    fbx_malformed_test.cpp
     gltf_malformed_test.cpp
     mdl_corpus_malformed_test.cpp
     mdl_malformed_test.cpp
