@@ -14,4 +14,4 @@ add_library(goldbridge_import_gltf STATIC
   gltf_skeleton.cpp
 )
 target_link_libraries(goldbridge_import_gltf PUBLIC goldbridge_core
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PRIVATE goldbridge_import_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

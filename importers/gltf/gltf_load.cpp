@@ -2,9 +2,13 @@
 #include "core/error.h"
 #include "core/strings.h"
 #include "importers/gltf/gltf_internal.h"
+#include "importers/image/picture_header.h"
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
+#include <span>
+#include <string_view>
 
 namespace gb::gltf_in {
 namespace {
@@ -24,6 +28,11 @@ void check_required(const Context& ctx) {
     if (!servable(name))
       ctx.fail("required extension " + name +
                " is not supported (goldbridge cannot decode it; re-export without it)");
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
 }
 
 struct ImageFailures {
@@ -48,29 +57,32 @@ std::string view_outside_buffer(const tinygltf::Model& model, int view) {
   return {};
 }
 
-// Decoding through tinygltf's stb loader, but a picture stb cannot read (WebP, KTX2) only
-// costs that texture instead of the whole file: load_document reports it.
+// Decoding through tinygltf's stb loader. A PNG or JPEG whose header gives an absurd size,
+// or a PNG stb cannot decode, is damaged: the file is refused. A picture stb cannot read at
+// all (WebP, KTX2, an arithmetic-coded JPEG) only costs that texture: load_document warns.
 bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
                 int width, int height, const unsigned char* bytes, int size, void* user) {
   auto* failures = static_cast<ImageFailures*>(user);
+  const std::string label = "image " + std::to_string(index) + " (" + image->name + ")";
   const std::string outside = view_outside_buffer(*failures->model, image->bufferView);
-  if (!outside.empty()) {
-    if (err) *err += "image " + std::to_string(index) + ": " + outside + "\n";
+  const std::span<const uint8_t> data(bytes, size_t(std::max(size, 0)));
+  const std::string damage = outside.empty() ? picture_size_problem(data) : outside;
+  if (!damage.empty()) {
+    if (err) *err += label + ": " + damage + "\n";
     return false;
   }
   std::string error;
   if (tinygltf::LoadImageData(image, index, &error, warn, width, height, bytes, size, nullptr))
     return true;
-  failures->messages.push_back("image " + std::to_string(index) + " (" + image->name +
-                               ") could not be decoded: " + error);
+  const std::optional<PictureHeader> header = read_picture_header(data);
+  if (header && std::string_view(header->format) == "PNG") {
+    if (err) *err += label + ": the PNG cannot be decoded (damaged): " + trimmed(error) + "\n";
+    return false;
+  }
+  failures->messages.push_back(label + " could not be decoded: " + error);
   image->image.clear();
   image->width = image->height = 0;
   return true;
-}
-
-std::string trimmed(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text;
 }
 
 // In-memory documents see no file system: every external URI is "not found".

@@ -9,7 +9,7 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_library(goldbridge_image_oiio MODULE oiio_decoder.cpp)
 target_link_libraries(goldbridge_image_oiio PRIVATE PkgConfig::OpenImageIO)
 
-add_library(goldbridge_import_image STATIC image_reader.cpp)
+add_library(goldbridge_import_image STATIC image_reader.cpp picture_header.cpp)
 target_link_libraries(goldbridge_import_image PUBLIC goldbridge_core PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(goldbridge_import_image
   PRIVATE GOLDBRIDGE_IMAGE_OIIO_MODULE="$<TARGET_FILE:goldbridge_image_oiio>")

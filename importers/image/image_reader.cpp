@@ -1,7 +1,9 @@
 #include "importers/image/image_reader.h"
 
 #include "core/error.h"
+#include "core/files.h"
 #include "importers/image/oiio_decoder.h"
+#include "importers/image/picture_header.h"
 
 #include <dlfcn.h>
 
@@ -32,12 +34,19 @@ const image_oiio::Decoder* decoder(const std::string& file) {
   return loaded.decoder;
 }
 
+void check_picture_size(std::span<const uint8_t> bytes, const std::string& file) {
+  if (const std::string problem = picture_size_problem(bytes); !problem.empty())
+    fail_in_file(file, problem);
+}
+
 } // namespace
 
 Image read_image(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail_in_file(file, "no such image file");
+  const std::string bytes = read_file(path);
+  check_picture_size({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()}, file);
   Image image;
   std::string error;
   if (!decoder(file)->decode(file.c_str(), nullptr, 0, file.c_str(), &image, &error))
@@ -48,6 +57,7 @@ Image read_image(const std::filesystem::path& path) {
 
 Image decode_image(std::span<const uint8_t> bytes, const std::string& name) {
   if (bytes.empty()) fail_in_file(name, "image data is empty");
+  check_picture_size(bytes, name);
   Image image;
   std::string error;
   if (!decoder(name)->decode(nullptr, bytes.data(), bytes.size(), name.c_str(), &image, &error))

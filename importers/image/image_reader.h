@@ -15,7 +15,8 @@
 namespace gb {
 
 // Errors: gb::Error naming the file (unreadable, unknown format, width or height 0, more than
-// 16384 pixels on a side).
+// kMaxSourceImageSide pixels on a side: a PNG or JPEG header saying so is refused at its byte
+// before anything is decoded).
 Image read_image(const std::filesystem::path& path);
 
 // Same from bytes in memory (embedded FBX/glTF textures): `name` names the image in messages,

@@ -1,6 +1,7 @@
 // OpenImageIO decoding, built as the module image_reader.cpp loads on first use (see
 // oiio_decoder.h for why).
 #include "importers/image/oiio_decoder.h"
+#include "importers/image/picture_header.h"
 
 #include <algorithm>
 #include <memory>
@@ -11,8 +12,6 @@
 
 namespace gb::image_oiio {
 namespace {
-
-constexpr int kMaxSide = 16384;
 
 // OIIO premultiplies colour by alpha unless told not to; Half-Life textures want the colours
 // the artist painted. The proxy goes in the configuration too: OIIO 2.4's readers look for it
@@ -46,8 +45,9 @@ bool read_opened(OIIO::ImageInput& input, Image& image, std::string& error) {
     error = "image has no pixels (" + size + ")";
     return false;
   }
-  if (spec.width > kMaxSide || spec.height > kMaxSide) {
-    error = "image is " + size + ", more than " + std::to_string(kMaxSide) + " pixels on a side";
+  if (spec.width > kMaxSourceImageSide || spec.height > kMaxSourceImageSide) {
+    error = "image is " + size + ", more than " + std::to_string(kMaxSourceImageSide) +
+            " pixels on a side";
     return false;
   }
   const int channels = std::min(spec.nchannels, 4);

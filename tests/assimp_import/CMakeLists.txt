@@ -14,6 +14,7 @@ set(assimp_import_sources
   assimp_import_skinning_test.cpp
   assimp_import_support.cpp
   image_reader_test.cpp
+  picture_header_test.cpp
 )
 # The same Blender character through glTF and through FBX.
 if(TARGET goldbridge_import_gltf)

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <tuple>
+#include <utility>
 
 namespace {
 
@@ -129,6 +131,42 @@ TEST(MalformedGltf, NodeCycles) {
   });
   expect_glb_fails("node_own_child",
                    [](Glb& g) { g.document["nodes"][0]["children"] = json::array({0}); });
+}
+
+// The bytes of image 0's PNG inside the BIN chunk: offset and length.
+std::pair<size_t, size_t> first_png(const Glb& glb) {
+  const int view = glb.document["images"][0]["bufferView"];
+  const json& v = glb.document["bufferViews"][size_t(view)];
+  return {v.value("byteOffset", size_t(0)), v["byteLength"].get<size_t>()};
+}
+
+void put_big_endian(std::string& bytes, size_t at, uint32_t value) {
+  for (int i = 0; i < 4; ++i) bytes[at + size_t(i)] = char(value >> (24 - 8 * i));
+}
+
+TEST(MalformedGltf, AbsurdTextureSizes) {
+  // The PNG's IHDR width and height (bytes 16 and 20 of the PNG) rewritten.
+  for (const auto& [label, width, height] :
+       {std::tuple{"png_0x0", 0u, 0u}, std::tuple{"png_100000x1", 100000u, 1u},
+        std::tuple{"png_1x100000", 1u, 100000u}, std::tuple{"png_60000x60000", 60000u, 60000u}}) {
+    expect_glb_fails(label, [&](Glb& g) {
+      const size_t at = first_png(g).first;
+      ASSERT_EQ(g.binary.substr(at + 12, 4), "IHDR");
+      put_big_endian(g.binary, at + 16, width);
+      put_big_endian(g.binary, at + 20, height);
+    });
+  }
+}
+
+TEST(MalformedGltf, DamagedTexture) {
+  expect_glb_fails("png_pixels_garbage", [](Glb& g) {
+    const auto [at, length] = first_png(g);
+    for (size_t i = 40; i < length; ++i) g.binary[at + i] = char(i * 7);
+  });
+  expect_glb_fails("png_cut_after_header", [](Glb& g) {
+    const auto [at, length] = first_png(g);
+    for (size_t i = 33; i < length; ++i) g.binary[at + i] = 0;
+  });
 }
 
 } // namespace
