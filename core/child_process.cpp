@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -17,14 +18,27 @@ void restore_fatal_signals() {
   for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP}) std::signal(sig, SIG_DFL);
 }
 
-[[noreturn]] void run_and_exit(const std::function<int()>& work) {
+[[noreturn]] void run_and_exit(const std::function<int(std::string&)>& work, int message_out) {
   restore_fatal_signals();
   int code = 125;
+  std::string message;
   try {
-    code = work();
+    code = work(message);
   } catch (...) {
   }
+  if (!message.empty()) {
+    const ssize_t written =
+        write(message_out, message.data(), std::min(message.size(), kChildMessageLimit));
+    (void)written; // a message lost is only a less precise error
+  }
   _exit(code);
+}
+
+std::string read_message(int message_in) {
+  std::string message(kChildMessageLimit, '\0');
+  const ssize_t got = read(message_in, message.data(), message.size());
+  message.resize(got > 0 ? size_t(got) : 0);
+  return message;
 }
 
 // Waits for `child` to end, at most until `deadline`; true when it ended in time. A pidfd
@@ -33,8 +47,8 @@ bool wait_for_end(pid_t child, std::chrono::steady_clock::time_point deadline) {
   // glibc 2.36 declares pidfd_open without C linkage for C++; the system call is the same.
   const int pidfd = int(syscall(SYS_pidfd_open, child, 0));
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
     const int wait_ms = int(std::min<long long>(left.count(), pidfd >= 0 ? 1 << 30 : 5));
     if (pidfd >= 0) {
@@ -68,19 +82,27 @@ ChildOutcome reap(pid_t child) {
 
 } // namespace
 
-ChildOutcome run_in_child(const std::function<int()>& work, std::chrono::milliseconds limit) {
+ChildOutcome run_in_child(const std::function<int(std::string&)>& work,
+                          std::chrono::milliseconds limit) {
+  // Non-blocking, and read only once the child has ended: another thread's child inheriting
+  // the write end cannot make this wait.
+  int message[2];
+  if (pipe2(message, O_CLOEXEC | O_NONBLOCK) != 0) return {};
   const auto deadline = std::chrono::steady_clock::now() + limit;
   const pid_t child = fork();
-  if (child < 0) return {};
-  if (child == 0) run_and_exit(work);
-  if (!wait_for_end(child, deadline)) {
+  if (child == 0) run_and_exit(work, message[1]);
+  close(message[1]);
+  ChildOutcome outcome;
+  if (child > 0 && !wait_for_end(child, deadline)) {
     kill(child, SIGKILL);
     reap(child);
-    ChildOutcome outcome;
     outcome.end = ChildOutcome::End::TimedOut;
-    return outcome;
+  } else if (child > 0) {
+    outcome = reap(child);
+    if (outcome.end == ChildOutcome::End::Exited) outcome.message = read_message(message[0]);
   }
-  return reap(child);
+  close(message[0]);
+  return outcome;
 }
 
 std::string describe_child_end(const ChildOutcome& outcome, std::chrono::milliseconds limit) {

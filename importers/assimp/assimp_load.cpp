@@ -123,9 +123,10 @@ std::string utf8_from_utf16(std::string bytes) {
 
 namespace {
 
-// Hostile files make Debian's libassimp abort (an ai_assert in the binary FBX tokenizer) or
-// hang, which would end goldbridge (or every file of a batch). Each import is first run in a
-// child process; only when that one ends by itself does the real import run here.
+// Hostile files make Debian's libassimp abort (an ai_assert in the binary FBX tokenizer), hang,
+// or leak what it had built before its error, which would end goldbridge (or every file of a
+// batch). Each import is first run in a child process; only when it succeeds there does the
+// real import run here. A failure there is reported with Assimp's own message.
 constexpr std::chrono::milliseconds import_time_limit{120'000};
 
 const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes,
@@ -139,13 +140,17 @@ const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& b
   return importer.ReadFile(name, steps);
 }
 
-void check_assimp_survives(const std::string& bytes, const std::string& name, const Context& ctx) {
+void check_assimp_reads_it(const std::string& bytes, const std::string& name, const Context& ctx) {
   const ChildOutcome trial = run_in_child(
-      [&] {
+      [&](std::string& error) {
         Assimp::Importer importer;
-        return read_with_assimp(importer, bytes, name, ctx) ? 0 : 1;
+        if (read_with_assimp(importer, bytes, name, ctx)) return 0;
+        error = importer.GetErrorString();
+        return 1;
       },
       import_time_limit);
+  if (trial.end == ChildOutcome::End::Exited && trial.code == 1)
+    ctx.fail("Assimp cannot read it: " + trial.message);
   if (trial.end == ChildOutcome::End::Signalled || trial.end == ChildOutcome::End::TimedOut)
     ctx.fail("Assimp cannot read it: the import was stopped by " +
              describe_child_end(trial, import_time_limit) + " (a damaged or hostile file)");
@@ -158,7 +163,7 @@ const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const s
   bytes = utf8_from_utf16(std::move(bytes));
   if (is_binary_fbx(bytes))
     if (const std::string problem = binary_fbx_problem(bytes); !problem.empty()) ctx.fail(problem);
-  check_assimp_survives(bytes, name, ctx);
+  check_assimp_reads_it(bytes, name, ctx);
   const aiScene* scene = nullptr;
   try {
     scene = read_with_assimp(importer, bytes, name, ctx);
