@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,10 +31,19 @@ struct DecodedChannel {
 DecodedChannel decode_channel(std::span<const uint16_t> items, int frame_count,
                               const StreamOrigin& origin = {});
 
+// decode_channel's values for frames 0 .. values.size()-1, written into `values` with nothing
+// allocated and no message built: false when the stream does not cover the frames (then
+// decode_channel with the stream's origin says where). For posing many streams.
+bool decode_channel_into(std::span<const uint16_t> items, std::span<int16_t> values);
+
 // DecodedChannel::items_used without the values: walks to the last frame only (the walk never
 // moves back, so that frame's block is the furthest read) and checks it is readable.
 size_t channel_items_used(std::span<const uint16_t> items, int frame_count,
                           const StreamOrigin& origin = {});
+
+// channel_items_used, or nullopt when the stream does not cover the frames (then
+// channel_items_used with the stream's origin says where).
+std::optional<size_t> try_channel_items_used(std::span<const uint16_t> items, int frame_count);
 
 // The stored value of one frame (same walk, one frame).
 int16_t decode_channel_frame(std::span<const uint16_t> items, int frame,

@@ -4,6 +4,7 @@
 #include "core/math.h"
 #include "formats/mdl/anim_decode.h"
 
+#include <algorithm>
 #include <string>
 
 namespace gb::mdl {
@@ -71,22 +72,31 @@ std::vector<BonePose> sequence_frames(const compiled::Model& model, int sequence
   const auto& anims = blend_of(model, sequence, blend);
   const int frames = model.sequences[size_t(sequence)].frame_count;
   const size_t bones = model.bones.size();
-  std::vector<BonePose> out(size_t(frames < 0 ? 0 : frames) * bones);
+  const size_t n = size_t(frames < 0 ? 0 : frames);
+  std::vector<BonePose> out(n * bones);
+  // One bone at a time, channel-major (values[c * n + f]), reused: each channel is a tight
+  // loop, and each pose is then written once.
+  std::vector<int16_t> stored(n);
+  std::vector<float> values(6 * n);
   for (size_t b = 0; b < bones; ++b) {
-    std::array<std::vector<int16_t>, 6> decoded;
-    for (int c = 0; c < 6; ++c) {
-      const auto& items = anims[b].channels[size_t(c)];
-      if (!items.empty())
-        decoded[size_t(c)] =
-            decode_channel(items, frames, origin_of(model, sequence, blend, b, c)).values;
+    const compiled::Bone& bone = model.bones[b];
+    for (size_t c = 0; c < 6; ++c) {
+      float* channel = values.data() + c * n;
+      const auto& items = anims[b].channels[c];
+      if (items.empty()) { // no data: the bone default
+        std::fill(channel, channel + n, bone.value[c]);
+        continue;
+      }
+      // The origin (a few strings) is made only for the message of a stream that is short:
+      // decode_channel walks the same way and throws there.
+      if (!decode_channel_into(items, stored))
+        decode_channel(items, frames, origin_of(model, sequence, blend, b, int(c)));
+      for (size_t f = 0; f < n; ++f) channel[f] = bone.value[c] + float(stored[f]) * bone.scale[c];
     }
-    for (int f = 0; f < frames; ++f) {
-      std::array<float, 6> channels = model.bones[b].value;
-      for (size_t c = 0; c < 6; ++c)
-        if (!decoded[c].empty())
-          channels[c] += float(decoded[c][size_t(f)]) * model.bones[b].scale[c];
-      out[size_t(f) * bones + b] = pose_from_channels(channels);
-    }
+    for (size_t f = 0; f < n; ++f)
+      out[f * bones + b] =
+          BonePose{glm::vec3(values[f], values[n + f], values[2 * n + f]),
+                   glm::vec3(values[3 * n + f], values[4 * n + f], values[5 * n + f])};
   }
   return out;
 }
