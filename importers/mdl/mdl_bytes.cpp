@@ -6,21 +6,19 @@
 
 namespace gb::mdl_read {
 
-namespace {
+Bytes::Bytes(std::string_view data, std::string file) : data_(data), file_(std::move(file)) {}
 
-std::vector<uint16_t> items_at_parity(std::string_view data, size_t first) {
-  std::vector<uint16_t> items;
-  if (data.size() < first + 2) return items;
-  items.resize((data.size() - first) / 2);
-  std::memcpy(items.data(), data.data() + first, items.size() * 2);
-  return items;
+std::span<const uint16_t> Bytes::items_at_parity(size_t parity) const {
+  ItemCopy& copy = item_copies_[parity];
+  if (!copy.made) {
+    copy.made = true;
+    copy.count = data_.size() < parity + 2 ? 0 : (data_.size() - parity) / 2;
+    // Not value-initialised: every item is overwritten at once.
+    copy.items = std::make_unique_for_overwrite<uint16_t[]>(copy.count);
+    if (copy.count > 0) std::memcpy(copy.items.get(), data_.data() + parity, copy.count * 2);
+  }
+  return std::span<const uint16_t>(copy.items.get(), copy.count);
 }
-
-} // namespace
-
-Bytes::Bytes(std::string_view data, std::string file)
-    : data_(data), file_(std::move(file)), even_items_(items_at_parity(data, 0)),
-      odd_items_(items_at_parity(data, 1)) {}
 
 void Bytes::fail(int64_t at, const std::string& what) const {
   fail_at_byte(file_, at, what);
@@ -57,9 +55,12 @@ void Bytes::check_finite(int64_t at, std::span<const float> values, const std::s
 
 std::span<const uint16_t> Bytes::items_from(int64_t offset, const Field& field) const {
   check_range(offset, 1, 2, field);
-  const std::vector<uint16_t>& items = (offset % 2 == 0) ? even_items_ : odd_items_;
-  const size_t first = size_t(offset / 2);
-  return std::span<const uint16_t>(items).subspan(first);
+  return items_if_inside(offset);
+}
+
+std::span<const uint16_t> Bytes::items_if_inside(int64_t offset) const {
+  if (offset < 0 || offset > size() - 2) return {};
+  return items_at_parity(size_t(offset % 2)).subspan(size_t(offset / 2));
 }
 
 } // namespace gb::mdl_read

@@ -31,16 +31,28 @@ void read_events_and_pivots(const Bytes& file, const mdl::SequenceDesc& d, const
     seq.pivots.push_back(compiled::Pivot{vec(p.org), p.start, p.end});
 }
 
+// Names a channel in messages: built only when one of its checks fails.
+std::string channel_name(const std::string& label, size_t blend, size_t bone, int channel) {
+  return "sequence " + label + " blend " + std::to_string(blend) + " bone " + std::to_string(bone) +
+         " channel " + std::to_string(channel);
+}
+
 // One channel's stream, copied out as far as the engine's walk over the sequence's frames
-// reaches (complete blocks), bounded by the end of the file.
+// reaches (complete blocks), bounded by the end of the file. The checked calls in the error
+// branches fail with the channel's name; the common path builds no text.
 std::vector<uint16_t> read_stream(const Bytes& file, int64_t entry_at, int channel, uint16_t offset,
-                                  int frames, const std::string& what) {
+                                  int frames, const std::string& label, size_t blend, size_t bone) {
   const int64_t start = entry_at + offset;
-  const Field field{what + " offset", entry_at + 2 * channel};
-  const std::span<const uint16_t> items = file.items_from(start, field);
-  const mdl::StreamOrigin origin{file.file(), start, what};
-  const size_t used = mdl::channel_items_used(items, frames, origin);
-  return std::vector<uint16_t>(items.begin(), items.begin() + int64_t(used));
+  std::span<const uint16_t> items = file.items_if_inside(start);
+  if (items.empty())
+    items = file.items_from(start, Field{channel_name(label, blend, bone, channel) + " offset",
+                                         entry_at + 2 * channel});
+  std::optional<size_t> used = mdl::try_channel_items_used(items, frames);
+  if (!used)
+    used = mdl::channel_items_used(
+        items, frames,
+        mdl::StreamOrigin{file.file(), start, channel_name(label, blend, bone, channel)});
+  return std::vector<uint16_t>(items.begin(), items.begin() + int64_t(*used));
 }
 
 void read_animations(const Bytes& file, const mdl::SequenceDesc& d, const std::string& label,
@@ -54,10 +66,8 @@ void read_animations(const Bytes& file, const mdl::SequenceDesc& d, const std::s
       const int64_t entry_at = d.animindex + int64_t(e * sizeof(mdl::Anim));
       for (int c = 0; c < 6; ++c) {
         if (anims[e].offset[c] == 0) continue; // constant: the bone default
-        const std::string what = "sequence " + label + " blend " + std::to_string(b) + " bone " +
-                                 std::to_string(bone) + " channel " + std::to_string(c);
         seq.blends[b][bone].channels[size_t(c)] =
-            read_stream(file, entry_at, c, anims[e].offset[c], seq.frame_count, what);
+            read_stream(file, entry_at, c, anims[e].offset[c], seq.frame_count, label, b, bone);
       }
     }
 }
