@@ -20,11 +20,19 @@ std::vector<CommandTriangle> command_triangles(const compiled::TriangleCommand& 
 
 std::vector<CommandTriangle> mesh_triangles(const compiled::Mesh& mesh) {
   std::vector<CommandTriangle> out;
+  out.reserve(triangle_count(mesh));
   for (const compiled::TriangleCommand& command : mesh.commands) {
     std::vector<CommandTriangle> part = command_triangles(command);
     out.insert(out.end(), part.begin(), part.end());
   }
   return out;
+}
+
+size_t triangle_count(const compiled::Mesh& mesh) {
+  size_t count = 0;
+  for (const compiled::TriangleCommand& command : mesh.commands)
+    count += command.corners.size() < 3 ? 0 : command.corners.size() - 2;
+  return count;
 }
 
 } // namespace gb::mdl

@@ -16,5 +16,7 @@ using CommandTriangle = std::array<Corner, 3>;
 // fan triangle i = (v[0], v[i+1], v[i+2]). Commands with fewer than 3 corners give none.
 std::vector<CommandTriangle> command_triangles(const compiled::TriangleCommand& command);
 std::vector<CommandTriangle> mesh_triangles(const compiled::Mesh& mesh);
+// How many triangles mesh_triangles gives, without making them (for reserving).
+size_t triangle_count(const compiled::Mesh& mesh);
 
 } // namespace gb::mdl

@@ -87,6 +87,10 @@ Mesh submodel_mesh(const compiled::Model& model, const compiled::SubModel& sub,
   for (const Bone& bone : scene.bones) mesh.bind_pose.push_back(bone.rest);
   const std::vector<glm::vec3> positions = mdl::posed_vertices(sub, bind);
   const std::vector<glm::vec3> normals = mdl::posed_normals(sub, bind);
+  size_t triangles =
+      0; // reserved: a Triangle is ~200 bytes, and the list otherwise grows by copies
+  for (const compiled::Mesh& m : sub.meshes) triangles += mdl::triangle_count(m);
+  mesh.triangles.reserve(triangles);
   for (const compiled::Mesh& m : sub.meshes) {
     const int material = material_of(model, m.skin_ref, scene);
     const int image_index = scene.materials[size_t(material)].image;
