@@ -82,6 +82,7 @@ void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequen
   const int frames = source.frame_count();
   const float fps = sequence.fps > 0.0f ? sequence.fps : 30.0f;
   std::vector<float> times;
+  times.reserve(size_t(frames));
   for (int f = 0; f < frames; ++f) times.push_back(float(f) / fps);
   const int view = begin_buffer_view(doc);
   const int input = add_view_floats(doc, view, times, 1, "SCALAR", true);
@@ -89,6 +90,7 @@ void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequen
   AnimationEntry animation;
   animation.name =
       sequence.blends.size() > 1 ? sequence.name + "_blend" + std::to_string(k) : sequence.name;
+  animation.channels.reserve(2 * scenes.source.bones.size());
   Tracks tracks;
   for (int b = 0; b < int(scenes.source.bones.size()); ++b) {
     bone_tracks(scenes, source, b, travel, tracks);
@@ -106,16 +108,28 @@ void write_animation(Document& doc, const Scenes& scenes, const Sequence& sequen
   doc.animations.push_back(std::move(animation));
 }
 
-// Buffer bytes the sequences' keys take (times, translations, rotations, view alignment), so
-// the buffer grows once instead of copying itself over and over.
-size_t sequence_key_bytes(const Scenes& scenes) {
+// What the sequences' keys add: buffer bytes (times, translations, rotations, view
+// alignment), accessors and animations, reserved at once so that the buffer and the lists
+// (8 000 accessors for soldier.mdl) do not grow by copying themselves over and over.
+struct KeyTotals {
   size_t bytes = 0;
-  const size_t per_frame = sizeof(float) * (1 + 7 * scenes.source.bones.size());
+  size_t accessors = 0;
+  size_t animations = 0;
+};
+
+KeyTotals sequence_key_totals(const Scenes& scenes) {
+  KeyTotals totals;
+  const size_t bones = scenes.source.bones.size();
+  const size_t per_frame = sizeof(float) * (1 + 7 * bones);
   for (const Sequence& sequence : scenes.source.game.sequences)
     for (int blend : sequence.blends)
-      if (writable(scenes.source, blend))
-        bytes += size_t(scenes.source.animations[size_t(blend)].frame_count()) * per_frame + 3;
-  return bytes;
+      if (writable(scenes.source, blend)) {
+        totals.bytes +=
+            size_t(scenes.source.animations[size_t(blend)].frame_count()) * per_frame + 3;
+        totals.accessors += 1 + 2 * bones;
+        ++totals.animations;
+      }
+  return totals;
 }
 
 } // namespace
@@ -123,7 +137,10 @@ size_t sequence_key_bytes(const Scenes& scenes) {
 int write_animations(Document& doc, const Scenes& scenes) {
   int written = 0;
   const auto& sequences = scenes.source.game.sequences;
-  doc.bin.reserve(doc.bin.size() + sequence_key_bytes(scenes));
+  const KeyTotals totals = sequence_key_totals(scenes);
+  doc.bin.reserve(doc.bin.size() + totals.bytes);
+  doc.accessors.reserve(doc.accessors.size() + totals.accessors);
+  doc.animations.reserve(doc.animations.size() + totals.animations);
   for (size_t s = 0; s < sequences.size(); ++s) {
     for (size_t k = 0; k < sequences[s].blends.size(); ++k) {
       if (!writable(scenes.source, sequences[s].blends[k])) continue;
