@@ -44,14 +44,20 @@ void bone_tracks(const Scenes& scenes, const Animation& animation, int b, const 
   const UpAxis up = scenes.source.coordinates.up;
   tracks.translations.resize(size_t(frames) * 3);
   tracks.rotations.resize(size_t(frames) * 4);
+  glm::vec3 previous_position{0.0f}, converted{0.0f};
   glm::vec3 previous_euler{0.0f};
   glm::quat previous{1.0f, 0.0f, 0.0f, 0.0f};
   for (int f = 0; f < frames; ++f) {
     const BonePose& pose = present ? animation.pose(f, b) : source_bone.rest;
-    glm::vec3 translation = apply(change, pose.position);
+    // Bones often hold still for many frames, and most bones never move from their parent:
+    // the same position or angles (bit for bit) give the key before, a rotation's hemisphere
+    // included, without the conversion or the sines and cosines.
+    if (f == 0 || std::memcmp(&pose.position, &previous_position, sizeof previous_position) != 0) {
+      converted = apply(change, pose.position);
+      previous_position = pose.position;
+    }
+    glm::vec3 translation = converted;
     if (root && frames > 1) translation += travel * (float(f) / float(frames - 1));
-    // Bones often hold still for many frames: the same angles (bit for bit) give the key
-    // before, its hemisphere included, without the sines and cosines.
     if (f == 0 || std::memcmp(&pose.rotation, &previous_euler, sizeof previous_euler) != 0) {
       glm::quat rotation = gltf_rotation(pose.rotation, up);
       // q and -q are one rotation; keep neighbours in one hemisphere so no player spins the
