@@ -3,6 +3,7 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace gb::mdl {
 
@@ -16,13 +17,24 @@ struct OutOfItems {
   int64_t frame;
 };
 
-// Bounds-checked access to the items of one stream.
+// Bounds-checked access to the items of one stream, 16-bit, at any byte alignment: a stream
+// in a file's bytes is read where it lies, without a copy. Copied out as the reader always
+// copied items (host order, the files' little-endian on the hosts the project builds for).
 struct Items {
-  std::span<const uint16_t> items;
+  const unsigned char* bytes;
+  size_t count;
+
+  explicit Items(std::span<const uint16_t> items)
+      : bytes(reinterpret_cast<const unsigned char*>(items.data())), count(items.size()) {}
+  explicit Items(std::string_view stream_bytes)
+      : bytes(reinterpret_cast<const unsigned char*>(stream_bytes.data())),
+        count(stream_bytes.size() / 2) {}
 
   uint16_t at(size_t index, int64_t frame) const {
-    if (index >= items.size()) throw OutOfItems{index, frame};
-    return items[index];
+    if (index >= count) throw OutOfItems{index, frame};
+    uint16_t item;
+    std::memcpy(&item, bytes + 2 * index, sizeof item);
+    return item;
   }
 };
 
@@ -77,7 +89,7 @@ WalkEnd walk_values(const Items& items, std::span<int16_t> values) {
       std::fill(values.begin() + frame, values.end(), value);
       return end;
     }
-    const uint16_t header = items.items[end.block]; // read by locate
+    const uint16_t header = items.at(end.block, frame); // read by locate: inside
     const int64_t valid = anim_valid(header);
     const int64_t run = std::min<int64_t>(anim_total(header) - k, frames - frame);
     for (const int64_t stop = frame + run; frame < stop; ++frame, ++k) {
@@ -92,7 +104,7 @@ WalkEnd walk_values(const Items& items, std::span<int16_t> values) {
 // as used completely (clamped to the stream), so a copy keeps whole blocks.
 size_t used_through(const Items& items, size_t block, size_t value_index, int64_t frame) {
   const size_t block_end = block + size_t(anim_valid(items.at(block, frame))) + 1;
-  return std::max(value_index + 1, std::min(block_end, items.items.size()));
+  return std::max(value_index + 1, std::min(block_end, items.count));
 }
 
 size_t items_used(const Items& items, int frame_count) {
@@ -144,9 +156,9 @@ size_t channel_items_used(std::span<const uint16_t> items, int frame_count,
   }
 }
 
-std::optional<size_t> try_channel_items_used(std::span<const uint16_t> items, int frame_count) {
+std::optional<size_t> try_channel_items_used(std::string_view stream_bytes, int frame_count) {
   try {
-    return items_used(Items{items}, frame_count);
+    return items_used(Items{stream_bytes}, frame_count);
   } catch (const OutOfItems&) {
     return std::nullopt;
   }

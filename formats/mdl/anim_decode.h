@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gb::mdl {
@@ -41,9 +42,10 @@ bool decode_channel_into(std::span<const uint16_t> items, std::span<int16_t> val
 size_t channel_items_used(std::span<const uint16_t> items, int frame_count,
                           const StreamOrigin& origin = {});
 
-// channel_items_used, or nullopt when the stream does not cover the frames (then
-// channel_items_used with the stream's origin says where).
-std::optional<size_t> try_channel_items_used(std::span<const uint16_t> items, int frame_count);
+// channel_items_used of a stream given as its bytes where it lies (items in host order as
+// the reader copies them, any alignment; an odd last byte is no item), or nullopt when the stream
+// does not cover the frames (then channel_items_used with the stream's origin says where).
+std::optional<size_t> try_channel_items_used(std::string_view stream_bytes, int frame_count);
 
 // The stored value of one frame (same walk, one frame).
 int16_t decode_channel_frame(std::span<const uint16_t> items, int frame,

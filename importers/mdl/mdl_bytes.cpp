@@ -8,18 +8,6 @@ namespace gb::mdl_read {
 
 Bytes::Bytes(std::string_view data, std::string file) : data_(data), file_(std::move(file)) {}
 
-std::span<const uint16_t> Bytes::items_at_parity(size_t parity) const {
-  ItemCopy& copy = item_copies_[parity];
-  if (!copy.made) {
-    copy.made = true;
-    copy.count = data_.size() < parity + 2 ? 0 : (data_.size() - parity) / 2;
-    // Not value-initialised: every item is overwritten at once.
-    copy.items = std::make_unique_for_overwrite<uint16_t[]>(copy.count);
-    if (copy.count > 0) std::memcpy(copy.items.get(), data_.data() + parity, copy.count * 2);
-  }
-  return std::span<const uint16_t>(copy.items.get(), copy.count);
-}
-
 void Bytes::fail(int64_t at, const std::string& what) const {
   fail_at_byte(file_, at, what);
 }
@@ -51,16 +39,6 @@ void Bytes::check_finite(int64_t at, std::span<const float> values, const std::s
       fail(at + int64_t(4 * i), what + "[" + std::to_string(i) + "] is " +
                                     (std::isnan(values[i]) ? "NaN" : "infinite") +
                                     ", not a finite number");
-}
-
-std::span<const uint16_t> Bytes::items_from(int64_t offset, const Field& field) const {
-  check_range(offset, 1, 2, field);
-  return items_if_inside(offset);
-}
-
-std::span<const uint16_t> Bytes::items_if_inside(int64_t offset) const {
-  if (offset < 0 || offset > size() - 2) return {};
-  return items_at_parity(size_t(offset % 2)).subspan(size_t(offset / 2));
 }
 
 } // namespace gb::mdl_read

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,24 +53,14 @@ public:
   // or infinite: no float from a file may reach the transforms as one.
   void check_finite(int64_t at, std::span<const float> values, const std::string& what) const;
 
-  // The file from `offset` to its end as 16-bit little-endian items (any byte alignment).
-  std::span<const uint16_t> items_from(int64_t offset, const Field& field) const;
-  // The same, or an empty span where items_from would fail (no message is built).
-  std::span<const uint16_t> items_if_inside(int64_t offset) const;
+  // The file from `offset` to its end; empty when `offset` is outside.
+  std::string_view bytes_from(int64_t offset) const {
+    return offset < 0 || offset > size() ? std::string_view() : data_.substr(size_t(offset));
+  }
 
 private:
-  // The file as items from byte `parity` (0 or 1) on, copied when first asked for: only
-  // animation streams are read as items, and hardly any file has one at an odd offset.
-  struct ItemCopy {
-    std::unique_ptr<uint16_t[]> items;
-    size_t count = 0;
-    bool made = false;
-  };
-  std::span<const uint16_t> items_at_parity(size_t parity) const;
-
   std::string_view data_;
   std::string file_;
-  mutable ItemCopy item_copies_[2]; // a cache: const readers fill it on their first use
 };
 
 // A NUL-padded name field: the text up to the first NUL, or the whole field without one.

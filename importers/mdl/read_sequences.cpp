@@ -38,21 +38,29 @@ std::string channel_name(const std::string& label, size_t blend, size_t bone, in
 }
 
 // One channel's stream, copied out as far as the engine's walk over the sequence's frames
-// reaches (complete blocks), bounded by the end of the file. The checked calls in the error
-// branches fail with the channel's name; the common path builds no text.
+// reaches (complete blocks), bounded by the end of the file. The stream is walked where it
+// lies in the file; the checked calls in the error branches fail with the channel's name, so
+// the common path builds no text.
 std::vector<uint16_t> read_stream(const Bytes& file, int64_t entry_at, int channel, uint16_t offset,
                                   int frames, const std::string& label, size_t blend, size_t bone) {
   const int64_t start = entry_at + offset;
-  std::span<const uint16_t> items = file.items_if_inside(start);
-  if (items.empty())
-    items = file.items_from(start, Field{channel_name(label, blend, bone, channel) + " offset",
-                                         entry_at + 2 * channel});
-  std::optional<size_t> used = mdl::try_channel_items_used(items, frames);
-  if (!used)
-    used = mdl::channel_items_used(
-        items, frames,
-        mdl::StreamOrigin{file.file(), start, channel_name(label, blend, bone, channel)});
-  return std::vector<uint16_t>(items.begin(), items.begin() + int64_t(*used));
+  const std::string_view bytes = file.bytes_from(start);
+  if (bytes.size() < 2) // not even one item there
+    file.check_range(
+        start, 1, 2,
+        Field{channel_name(label, blend, bone, channel) + " offset", entry_at + 2 * channel});
+  std::vector<uint16_t> items;
+  if (const std::optional<size_t> used = mdl::try_channel_items_used(bytes, frames)) {
+    items.resize(*used);
+    std::memcpy(items.data(), bytes.data(), *used * 2);
+    return items;
+  }
+  items.resize(bytes.size() / 2); // the whole rest of the file, for the message
+  std::memcpy(items.data(), bytes.data(), items.size() * 2);
+  mdl::channel_items_used(
+      items, frames,
+      mdl::StreamOrigin{file.file(), start, channel_name(label, blend, bone, channel)});
+  return items; // not reached: the stream was found short
 }
 
 void read_animations(const Bytes& file, const mdl::SequenceDesc& d, const std::string& label,
