@@ -7,6 +7,8 @@
 #include "formats/mdl/triangle_commands.h"
 #include "importers/mdl/mdl_to_scene_parts.h"
 
+#include <utility>
+
 namespace gb {
 
 namespace mdl_scene {
@@ -159,6 +161,15 @@ Scene mdl_to_scene(const compiled::Model& model) {
   Scene scene;
   mdl_scene::add_geometry(model, scene);
   mdl_scene::add_game_data(model, scene);
+  return scene;
+}
+
+Scene mdl_to_scene(compiled::Model&& model) {
+  std::vector<std::vector<uint8_t>> pixels;
+  for (compiled::Texture& t : model.textures) pixels.push_back(std::move(t.pixels));
+  Scene scene = mdl_to_scene(std::as_const(model));
+  // add_materials made image i of texture i, the only images there are.
+  for (size_t i = 0; i < pixels.size(); ++i) scene.images[i].pixels = std::move(pixels[i]);
   return scene;
 }
 

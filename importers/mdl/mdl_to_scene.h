@@ -12,5 +12,8 @@
 namespace gb {
 
 Scene mdl_to_scene(const compiled::Model& model);
+// The same for a model that is not needed afterwards (read_mdl's result): its texture pixels,
+// the largest part of most models, are moved into the images instead of copied.
+Scene mdl_to_scene(compiled::Model&& model);
 
 } // namespace gb
