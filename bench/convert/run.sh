@@ -18,7 +18,8 @@
 # (a) `goldbridge convert MODEL X.glb` against `assimp info MODEL` (import + assimp's default
 #     post-processing + printing) and `assimp info -r MODEL` (raw import alone).
 #     Goal: ours / assimp <= 1.0. `goldbridge --help` is timed too: the start-up part of
-#     every goldbridge run (dynamic loading and the libraries' static initialisers).
+#     every goldbridge run (dynamic loading and the libraries' static initialisers). Each
+#     conversion writes a new file; the last command times writing over the previous one.
 # (b) `goldbridge decompile MODEL DIR` against `mdldec MODEL DIR`, both into an emptied folder.
 #     Goal: ours / mdldec <= 0.5.
 set -euo pipefail
@@ -27,7 +28,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 
 if [[ $# -lt 1 ]]; then
-  sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 goldbridge="$(realpath "$1")"
@@ -61,13 +62,21 @@ echo "== (a) goldbridge convert vs assimp info   load: $(uptime | sed 's/.*load 
 if [[ -z "$assimp" ]]; then
   echo "assimp not found (Debian assimp-utils): skipping (a)"
 else
-  commands=(-n "goldbridge convert" "'$goldbridge' convert '$model' '$out/model.glb'"
-    -n "assimp info" "'$assimp' info '$model'"
-    -n "assimp info -r" "'$assimp' info '$model' -r"
-    -n "goldbridge --help" "'$goldbridge' --help")
+  # Every conversion writes a new file, as (b) writes into an emptied folder: replacing an
+  # existing 4 MB output makes ext4 (auto_da_alloc) write the new file's data out during
+  # the rename, ~10 ms of waiting on this machine that is no part of the conversion. The
+  # last command times that case.
+  commands=(-n "goldbridge convert" --prepare "rm -f '$out/model.glb'"
+    "'$goldbridge' convert '$model' '$out/model.glb'"
+    -n "assimp info" --prepare true "'$assimp' info '$model'"
+    -n "assimp info -r" --prepare true "'$assimp' info '$model' -r"
+    -n "goldbridge --help" --prepare true "'$goldbridge' --help")
   if [[ -n "$pipeline" ]]; then
-    commands+=(-n "convert_pipeline" "'$pipeline' '$model' '$out/pipeline.glb'")
+    commands+=(-n "convert_pipeline" --prepare "rm -f '$out/pipeline.glb'"
+      "'$pipeline' '$model' '$out/pipeline.glb'")
   fi
+  commands+=(-n "goldbridge convert (over the last output)" --prepare true
+    "'$goldbridge' convert '$model' '$out/model.glb'")
   hyperfine --warmup "$warmup" --runs "$runs" --export-json "$out/convert.json" \
     --export-markdown "$out/convert.md" "${commands[@]}"
   ours="$(mean "$out/convert.json" 0)"
@@ -83,6 +92,11 @@ else
     "$(ratio "$(cpu "$out/convert.json" 0)" "$(cpu "$out/convert.json" 2)") cpu  (goal <= 1.0)"
   echo "startup alone (goldbridge --help: dynamic loading, static initialisers):" \
     "$(ms "$(mean "$out/convert.json" 3)") wall, $(ms "$(cpu "$out/convert.json" 3)") cpu"
+  last=$((${#commands[@]} / 5 - 1)) # five words per command
+  echo "goldbridge convert over the last output: $(ms "$(mean "$out/convert.json" "$last")")" \
+    "wall, $(ms "$(cpu "$out/convert.json" "$last")") cpu; / assimp info =" \
+    "$(ratio "$(mean "$out/convert.json" "$last")" "$info") wall," \
+    "$(ratio "$(cpu "$out/convert.json" "$last")" "$(cpu "$out/convert.json" 1)") cpu"
   if [[ -n "$pipeline" ]]; then
     echo "convert_pipeline (the same conversion without the command's start-up):" \
       "$(ms "$(mean "$out/convert.json" 4)") wall, $(ms "$(cpu "$out/convert.json" 4)") cpu;" \
