@@ -6,7 +6,7 @@
 #   GOLDBRIDGE_CORPUS       the shared corpus (default ../shared/corpus; relative = from the root)
 #   GOLDBRIDGE_FUZZ_SECONDS time per fuzz target (default 20)
 #   GOLDBRIDGE_SANITIZE_BUILD_DIR  build folder (default build-sanitize)
-#   GOLDBRIDGE_FUZZ_REPLAY  fuzz targets that only replay their seeds (default "assimp", see below)
+#   GOLDBRIDGE_FUZZ_REPLAY  fuzz targets that only replay their seeds (-runs=0; default none)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -31,11 +31,8 @@ seeds="$build/fuzz-seeds"
 bash fuzz/make_seeds.sh "$corpus" "$seeds" >/dev/null
 rm -rf "$build/fuzz-work" "$build/fuzz-findings"
 mkdir -p "$build/fuzz-findings"
-# Targets that only replay their seeds (-runs=0: every seed once, no mutation), so that they
-# run in CI with no random outcome. assimp by default: Debian's libassimp aborts on an
-# ai_assert in its FBX binary tokenizer on mutated input within seconds (fuzz/README.md),
-# which no code of ours can catch; GOLDBRIDGE_FUZZ_REPLAY= mutates it too.
-replay=" ${GOLDBRIDGE_FUZZ_REPLAY-assimp} "
+# Targets named here only replay their seeds (-runs=0: every seed once, no mutation).
+replay=" ${GOLDBRIDGE_FUZZ_REPLAY-} "
 for target in "$build"/fuzz/fuzz_*; do
   name="${target##*/fuzz_}"
   mkdir -p "$build/fuzz-work/$name"
@@ -48,13 +45,13 @@ for target in "$build"/fuzz/fuzz_*; do
   fi
   # New units go to fuzz-work (the first folder); -timeout makes a hang a finding. The final
   # stats line is kept, the rest of libFuzzer's progress is not.
-  # libassimp leaks on some damaged FBX files (inside the library, reported upstream-side in
-  # fuzz/README.md); our own code is leak-checked by every other target and the suite.
-  leaks=1
-  [ "$name" != assimp ] || leaks=0
-  if ! ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=$leaks}" \
+  # Leaks inside Debian's libassimp (what it built before a parse error, zlib states of its
+  # FBX reader) are suppressed for fuzz_assimp by fuzz/libassimp.supp; ours are still found.
+  lsan="${LSAN_OPTIONS:-}"
+  [ "$name" != assimp ] || lsan="suppressions=$root/fuzz/libassimp.supp"
+  if ! LSAN_OPTIONS="$lsan" \
       "$target" "${mode[@]}" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
-      -detect_leaks="$leaks" -artifact_prefix="$build/fuzz-findings/$name-" "$seeds/$name" \
+      -artifact_prefix="$build/fuzz-findings/$name-" "$seeds/$name" \
       >"$build/fuzz-work/$name.log" 2>&1; then
     tail -n 60 "$build/fuzz-work/$name.log"
     echo "fuzz_$name found a crash: $(ls "$build/fuzz-findings")" >&2
