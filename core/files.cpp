@@ -42,13 +42,26 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
       fail_in_file(path.string(), "write error");
     }
   }
+  // An existing output is first moved aside, then deleted: renaming over it makes ext4
+  // (auto_da_alloc) write the new file's data out during the rename, 4-11 ms for a 4 MB .glb,
+  // more than a tenth of a whole conversion. The path holds the old complete file, then
+  // briefly nothing, then the new complete file; never a part of either.
   std::error_code ec;
+  fs::path aside = path;
+  aside += ".old-" + std::to_string(::getpid());
+  bool moved_aside = false;
+  if (fs::is_regular_file(path, ec)) {
+    fs::rename(path, aside, ec);
+    moved_aside = !ec;
+  }
   fs::rename(temp, path, ec);
+  std::error_code ignored;
   if (ec) {
-    std::error_code ignored;
     fs::remove(temp, ignored);
+    if (moved_aside) fs::rename(aside, path, ignored);
     fail_in_file(path.string(), "cannot rename temporary file: " + ec.message());
   }
+  if (moved_aside) fs::remove(aside, ignored);
 }
 
 std::string normalize_separators(std::string_view path) {

@@ -12,8 +12,10 @@ namespace gb {
 // The whole file as bytes; throws gb::Error naming the file when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
-// Writes to "<path>.tmp-<pid>" in the same folder, then renames over `path`. On any failure
-// the temporary file is removed and gb::Error is thrown; `path` is never left half-written.
+// Writes to "<path>.tmp-<pid>" in the same folder, then renames it to `path` (an existing
+// `path` is moved aside to "<path>.old-<pid>" first and deleted after). On any failure the
+// temporary file is removed, the old file is put back, and gb::Error is thrown; `path` is
+// never left half-written.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 // Resolves `relative` (which may use '/' or '\\') below `base`, matching every path component

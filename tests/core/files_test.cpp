@@ -24,10 +24,13 @@ std::string slurp(const fs::path& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// Temporary files, and old outputs moved aside during a replacement.
 int count_temp_files(const fs::path& dir) {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().filename().string().find(".tmp-") != std::string::npos) ++count;
+    if (const std::string name = entry.path().filename().string();
+        name.find(".tmp-") != std::string::npos || name.find(".old-") != std::string::npos)
+      ++count;
   return count;
 }
 
