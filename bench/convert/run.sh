@@ -62,10 +62,10 @@ echo "== (a) goldbridge convert vs assimp info   load: $(uptime | sed 's/.*load 
 if [[ -z "$assimp" ]]; then
   echo "assimp not found (Debian assimp-utils): skipping (a)"
 else
-  # Every conversion writes a new file, as (b) writes into an emptied folder: replacing an
-  # existing 4 MB output makes ext4 (auto_da_alloc) write the new file's data out during
-  # the rename, ~10 ms of waiting on this machine that is no part of the conversion. The
-  # last command times that case.
+  # Every conversion writes a new file, as (b) writes into an emptied folder. The last
+  # command times replacing the output of the run before, as a user re-running a conversion
+  # does (write_file_atomic moves the old file aside first: renaming over it made ext4's
+  # auto_da_alloc write the new data out during the rename, ~10 ms for soldier's .glb).
   commands=(-n "goldbridge convert" --prepare "rm -f '$out/model.glb'"
     "'$goldbridge' convert '$model' '$out/model.glb'"
     -n "assimp info" --prepare true "'$assimp' info '$model'"
