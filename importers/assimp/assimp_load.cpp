@@ -141,19 +141,21 @@ const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& b
 }
 
 void check_assimp_reads_it(const std::string& bytes, const std::string& name, const Context& ctx) {
+  constexpr int read = 0, refused = 3; // any other end is a crash, whatever its exit code
   const ChildOutcome trial = run_in_child(
       [&](std::string& error) {
         Assimp::Importer importer;
-        if (read_with_assimp(importer, bytes, name, ctx)) return 0;
+        if (read_with_assimp(importer, bytes, name, ctx)) return read;
         error = importer.GetErrorString();
-        return 1;
+        return refused;
       },
       import_time_limit);
-  if (trial.end == ChildOutcome::End::Exited && trial.code == 1)
+  if (trial.end == ChildOutcome::End::NotStarted) return; // no fork: the import runs unguarded
+  if (trial.end == ChildOutcome::End::Exited && trial.code == read) return;
+  if (trial.end == ChildOutcome::End::Exited && trial.code == refused)
     ctx.fail("Assimp cannot read it: " + trial.message);
-  if (trial.end == ChildOutcome::End::Signalled || trial.end == ChildOutcome::End::TimedOut)
-    ctx.fail("Assimp cannot read it: the import was stopped by " +
-             describe_child_end(trial, import_time_limit) + " (a damaged or hostile file)");
+  ctx.fail("Assimp cannot read it: the import was stopped by " +
+           describe_child_end(trial, import_time_limit) + " (a damaged or hostile file)");
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace {
 
@@ -78,6 +79,41 @@ TEST(MalformedFbx, RecordsPastTheFile) {
   overwrite(count_x1000, first_record + 4, 1000, 4);
   expect_fbx_fails("property_count_x1000", count_x1000);
   expect_fbx_fails("truncated_half", character_fbx().substr(0, character_fbx().size() / 2));
+}
+
+// A mutation of the corpus's Kenney character (26 bytes, found by fuzz_assimp) on which
+// libassimp 5.2.5 frees memory twice inside its own aiScene destructor: glibc aborts the
+// import. The record walk finds nothing wrong (the damage is in values, not lengths), so this
+// is the child process's case: the file is refused and the command lives. Assimp says nothing
+// of where, so the message names the file alone.
+TEST(MalformedFbx, LibraryCrashEndsOnlyTheChildImport) {
+  GB_REQUIRE_CORPUS(corpus);
+  std::string fbx = gb::read_file(corpus / "fbx/maya_kenney_character_7700_binary.fbx");
+  const std::pair<size_t, uint8_t> mutation[] = {
+      {48907, 0x30},  {109112, 0x4b}, {109113, 0x6e}, {109114, 0x65}, {109115, 0x65},
+      {109116, 0x43}, {109117, 0x74}, {109118, 0x72}, {109119, 0x6c}, {232149, 0xd7},
+      {268046, 0x24}, {268047, 0x63}, {268048, 0x6c}, {268049, 0x72}, {268050, 0x2e},
+      {268051, 0x64}, {268052, 0x69}, {268053, 0x66}, {268054, 0x66}, {344525, 0x2e},
+      {404815, 0x32}, {461864, 0x08}, {700943, 0xf9}, {700944, 0x66}, {703309, 0x32},
+      {739847, 0x32}};
+  ASSERT_EQ(fbx.size(), 741936u);
+  for (const auto& [at, value] : mutation) fbx[at] = char(value);
+  const CaseDirs dirs = case_dirs("fbx/assimp_double_free");
+  const fs::path input = dirs.in / "double_free.fbx";
+  write_bytes(input, fbx);
+  const std::string mdl = quoted((dirs.out / "double_free.mdl").string());
+  // Checked here rather than by expect_clean_failure: under AddressSanitizer the child prints
+  // its report of libassimp's double free, which is the library's, not a finding in ours.
+  for (const std::string& command :
+       {"info " + quoted(input.string()), "convert " + quoted(input.string()) + " " + mdl}) {
+    const RunResult run = run_cli(command);
+    EXPECT_EQ(run.exit_code, 1) << command << run.output;
+    EXPECT_NE(run.output.find("double_free.fbx: Assimp cannot read it: the import was stopped "
+                              "by signal"),
+              std::string::npos)
+        << run.output;
+    EXPECT_TRUE(fs::is_empty(dirs.out)) << command;
+  }
 }
 
 } // namespace
