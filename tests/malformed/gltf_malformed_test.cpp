@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
-#include <tuple>
 #include <utility>
 
 namespace {
@@ -146,14 +145,17 @@ void put_big_endian(std::string& bytes, size_t at, uint32_t value) {
 
 TEST(MalformedGltf, AbsurdTextureSizes) {
   // The PNG's IHDR width and height (bytes 16 and 20 of the PNG) rewritten.
-  for (const auto& [label, width, height] :
-       {std::tuple{"png_0x0", 0u, 0u}, std::tuple{"png_100000x1", 100000u, 1u},
-        std::tuple{"png_1x100000", 1u, 100000u}, std::tuple{"png_60000x60000", 60000u, 60000u}}) {
-    expect_glb_fails(label, [&](Glb& g) {
+  struct Size {
+    const char* label;
+    uint32_t width, height;
+  };
+  for (const Size size : {Size{"png_0x0", 0, 0}, Size{"png_100000x1", 100000, 1},
+                          Size{"png_1x100000", 1, 100000}, Size{"png_60000x60000", 60000, 60000}}) {
+    expect_glb_fails(size.label, [&](Glb& g) {
       const size_t at = first_png(g).first;
       ASSERT_EQ(g.binary.substr(at + 12, 4), "IHDR");
-      put_big_endian(g.binary, at + 16, width);
-      put_big_endian(g.binary, at + 20, height);
+      put_big_endian(g.binary, at + 16, size.width);
+      put_big_endian(g.binary, at + 20, size.height);
     });
   }
 }
