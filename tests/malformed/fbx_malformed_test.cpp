@@ -56,12 +56,7 @@ void expect_fbx_fails(const std::string& label, const std::string& fbx) {
   const CaseDirs dirs = case_dirs("fbx/" + label);
   const fs::path input = dirs.in / (label + ".fbx");
   write_bytes(input, fbx);
-  expect_clean_failure({label + " info", "info " + quoted(input.string()), input.string(),
-                        Position::kByte, dirs.out});
-  expect_clean_failure(
-      {label + " convert",
-       "convert " + quoted(input.string()) + " " + quoted((dirs.out / (label + ".mdl")).string()),
-       input.string(), Position::kByte, dirs.out});
+  expect_info_and_convert_fail(label, input, label + ".mdl", Position::kByte, dirs.out);
 }
 
 TEST(MalformedFbx, PropertyListLengthThatWrapsAround) {

@@ -79,12 +79,7 @@ void expect_glb_fails(const std::string& label, const std::function<void(Glb&)>&
   const CaseDirs dirs = case_dirs("gltf/" + label);
   const fs::path input = dirs.in / (label + ".glb");
   write_bytes(input, join_glb(glb));
-  expect_clean_failure({label + " info", "info " + quoted(input.string()), input.string(),
-                        Position::kObject, dirs.out});
-  expect_clean_failure(
-      {label + " convert",
-       "convert " + quoted(input.string()) + " " + quoted((dirs.out / (label + ".mdl")).string()),
-       input.string(), Position::kObject, dirs.out});
+  expect_info_and_convert_fail(label, input, label + ".mdl", Position::kObject, dirs.out);
 }
 
 // The accessor holding the first primitive's positions.

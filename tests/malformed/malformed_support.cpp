@@ -59,6 +59,17 @@ void expect_clean_failure(const MalformedCase& c) {
       ADD_FAILURE() << "left behind in the output folder: " << entry.path();
 }
 
+void expect_info_and_convert_fail(const std::string& label, const fs::path& input,
+                                  const std::string& output_name, Position position,
+                                  const fs::path& out_dir) {
+  expect_clean_failure(
+      {label + " info", "info " + quoted(input.string()), input.string(), position, out_dir});
+  expect_clean_failure(
+      {label + " convert",
+       "convert " + quoted(input.string()) + " " + quoted((out_dir / output_name).string()),
+       input.string(), position, out_dir});
+}
+
 CaseDirs case_dirs(const std::string& name) {
   const fs::path root = scratch_dir("malformed/" + name);
   CaseDirs dirs{root / "in", root / "out"};

@@ -27,6 +27,12 @@ struct MalformedCase {
 // Runs the case under `timeout`; records a failure for each broken promise.
 void expect_clean_failure(const MalformedCase& c);
 
+// The two cases every damaged input gets: `info input` and `convert input out_dir/output_name`,
+// each failing cleanly and naming `input` at `position`.
+void expect_info_and_convert_fail(const std::string& label, const std::filesystem::path& input,
+                                  const std::string& output_name, Position position,
+                                  const std::filesystem::path& out_dir);
+
 // A scratch folder with empty in/ and out/ subfolders.
 struct CaseDirs {
   std::filesystem::path in, out;

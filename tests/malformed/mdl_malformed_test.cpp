@@ -33,12 +33,7 @@ void expect_each_fails(const std::string& group, const std::vector<DamagedFile>&
     const fs::path input = dirs.in / (damaged.label + ".mdl");
     write_bytes(input, damaged.bytes);
     const Position position = damaged.bytes.empty() ? Position::kNone : Position::kByte;
-    expect_clean_failure({damaged.label + " info", "info " + quoted(input.string()), input.string(),
-                          position, dirs.out});
-    expect_clean_failure({damaged.label + " convert",
-                          "convert " + quoted(input.string()) + " " +
-                              quoted((dirs.out / (damaged.label + ".glb")).string()),
-                          input.string(), position, dirs.out});
+    expect_info_and_convert_fail(damaged.label, input, damaged.label + ".glb", position, dirs.out);
   }
 }
 

@@ -36,12 +36,7 @@ void expect_smd_fails(const std::string& label, const std::string& smd) {
   const CaseDirs dirs = case_dirs("smd/" + label);
   const fs::path input = dirs.in / (label + ".smd");
   write_bytes(input, smd);
-  expect_clean_failure({label + " info", "info " + quoted(input.string()), input.string(),
-                        Position::kLine, dirs.out});
-  expect_clean_failure(
-      {label + " convert",
-       "convert " + quoted(input.string()) + " " + quoted((dirs.out / (label + ".glb")).string()),
-       input.string(), Position::kLine, dirs.out});
+  expect_info_and_convert_fail(label, input, label + ".glb", Position::kLine, dirs.out);
   // The crate's QC with this SMD as its body.
   for (const char* name : {"crate.bmp", "crate_idle.smd", "crate_open.smd"})
     write_bytes(dirs.in / name, crate_file(name));
