@@ -8,4 +8,6 @@ bash scripts/install-deps.sh
 build="${GOLDBRIDGE_BUILD_DIR:-build}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGOLDBRIDGE_WERROR=ON
 cmake --build "$build" -j "$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+# Twice as many tests as cores, in random order: tests that share a path or depend on order
+# show up here, not in a landing.
+ctest --test-dir "$build" --output-on-failure --schedule-random -j "$((2 * $(nproc)))"

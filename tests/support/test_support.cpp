@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace gb::test {
 
@@ -34,8 +35,30 @@ fs::path corpus_dir_or_report(std::string* skip_reason) {
   return {};
 }
 
+// CTest runs every test in a process of its own, several at once and in any order, so each
+// process gets its own folder: two tests using the same scratch name can never meet. The folder
+// is removed when every test of the process passed, and kept for inspection otherwise.
+static fs::path process_scratch_root() {
+  return fs::path(GOLDBRIDGE_BINARY_DIR) / "test-scratch" / ("p" + std::to_string(getpid()));
+}
+
+namespace {
+class ScratchCleanup final : public ::testing::Environment {
+public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) {
+      std::error_code ignored;
+      fs::remove_all(process_scratch_root(), ignored);
+    }
+  }
+};
+// Registered before main runs the tests; GoogleTest owns and deletes the environment.
+[[maybe_unused]] ::testing::Environment* const scratch_cleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+} // namespace
+
 fs::path scratch_dir(const std::string& name) {
-  fs::path dir = fs::path(GOLDBRIDGE_BINARY_DIR) / "test-scratch" / name;
+  fs::path dir = process_scratch_root() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

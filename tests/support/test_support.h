@@ -13,7 +13,7 @@ namespace gb::test {
 // Returns an empty path when the test must stop (failure or skip already recorded).
 std::filesystem::path corpus_dir_or_report(std::string* skip_reason);
 
-// A fresh empty folder under the build tree for this test.
+// A fresh empty folder under the build tree, private to this test process (see the .cpp).
 std::filesystem::path scratch_dir(const std::string& name);
 
 // The project root (for fixtures/).
