@@ -196,9 +196,9 @@ TEST(Batch, InterruptLeavesNoTemporaryFiles) {
   GB_REQUIRE_CORPUS(corpus);
   const fs::path dir = gb::test::scratch_dir("batch_interrupt");
   // 900 files (symbolic links), several seconds of work even at the speed of issue #4's
-  // converter, so that the interrupt after 0.7 s always finds the batch busy.
+  // converter, so that the interrupt after the first file always finds the batch busy.
   make_replicated_input(dir / "in", corpus, 300);
-  RunResult run = run_interrupted(dir / "in", dir / "out", "--to glb -j2", 0.7);
+  RunResult run = run_interrupted(dir / "in", dir / "out", "--to glb -j2");
   EXPECT_EQ(run.exit_code, 130) << run.output;
   EXPECT_NE(run.output.find("interrupted"), std::string::npos) << run.output;
   EXPECT_TRUE(temp_files(dir / "out").empty());

@@ -14,13 +14,17 @@ RunResult run_batch(const fs::path& in, const fs::path& out, const std::string& 
   return run_cli("batch " + quoted(in) + " " + quoted(out) + " " + options);
 }
 
-RunResult run_interrupted(const fs::path& in, const fs::path& out, const std::string& options,
-                          double seconds) {
-  // timeout sends SIGINT; --preserve-status makes its status goldbridge's own (130 after a
-  // clean stop), where the shell's "killed by a signal" status would also read 130.
-  return gb::test::run_shell("timeout --preserve-status -s INT " + std::to_string(seconds) + " " +
-                             quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) + " " +
-                             options);
+RunResult run_interrupted(const fs::path& in, const fs::path& out, const std::string& options) {
+  // SIGINT once the first file is done (its progress line is out), not after a fixed delay: on
+  // a loaded machine the command may not have set up its handler by then, and the default
+  // action's status (128 + 2) reads the same 130. The wait is bounded (60 s).
+  const std::string log = quoted(out.parent_path() / "interrupted.log");
+  const std::string command = quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) +
+                              " " + options;
+  return gb::test::run_shell("{ " + command + " > " + log + " 2>&1 & pid=$!; i=0; " +
+                             "while [ ! -s " + log + " ] && [ $i -lt 1200 ]; do sleep 0.05; " +
+                             "i=$((i + 1)); done; kill -INT $pid; wait $pid; status=$?; cat " +
+                             log + "; exit $status; }");
 }
 
 namespace {

@@ -18,9 +18,9 @@ inline std::string quoted(const std::filesystem::path& path) {
 }
 RunResult run_batch(const std::filesystem::path& in, const std::filesystem::path& out,
                     const std::string& options);
-// The batch, sent SIGINT after `seconds`.
+// The batch, sent SIGINT as soon as it has printed its first progress line.
 RunResult run_interrupted(const std::filesystem::path& in, const std::filesystem::path& out,
-                          const std::string& options, double seconds);
+                          const std::string& options);
 
 // QC projects (cube, man, duplicate_sequence_groups with its sibling shared_* folders),
 // fixtures/crate, compiled models with T.mdl / NN.mdl companions, a .glb, a .gltf, an .obj;
