@@ -35,15 +35,12 @@ add_subdirectory(exporters)
 
 # Everything the command line and the benchmarks link.
 add_library(goldbridge_all INTERFACE)
-foreach(lib IN ITEMS goldbridge_core goldbridge_mdl_format
-    goldbridge_core_textures goldbridge_core_rigging goldbridge_core_to_goldsrc
-    goldbridge_import_image goldbridge_import_assimp goldbridge_import_bmp goldbridge_import_smd goldbridge_import_qc goldbridge_import_mdl
-    goldbridge_export_bmp goldbridge_export_smd goldbridge_export_qc goldbridge_export_mdl
-    goldbridge_export_gltf goldbridge_import_gltf)
-  if(TARGET ${lib})
-    target_link_libraries(goldbridge_all INTERFACE ${lib})
-  endif()
-endforeach()
+target_link_libraries(goldbridge_all INTERFACE goldbridge_core goldbridge_mdl_format
+  goldbridge_core_textures goldbridge_core_rigging goldbridge_core_to_goldsrc
+  goldbridge_import_image goldbridge_import_assimp goldbridge_import_bmp goldbridge_import_smd
+  goldbridge_import_qc goldbridge_import_mdl goldbridge_import_gltf
+  goldbridge_export_bmp goldbridge_export_smd goldbridge_export_qc goldbridge_export_mdl
+  goldbridge_export_gltf)
 
 add_subdirectory(cli)
 

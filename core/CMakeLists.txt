@@ -13,11 +13,8 @@ add_library(goldbridge_core STATIC
 target_link_libraries(goldbridge_core PUBLIC glm::glm)
 
 # Transforms with heavier dependencies live in subfolders, each one library
-# (textures: OpenImageIO + libimagequant; rigging: rebinding and bone limits; ...).
-file(GLOB core_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT core_dirs)
-foreach(dir IN LISTS core_dirs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# (textures: OpenImageIO + libimagequant; rigging: rebinding and bone limits; ...). Listed by
+# name: a missing folder is a configure error, not a library silently left out.
+add_subdirectory(rigging)
+add_subdirectory(textures)
+add_subdirectory(to_goldsrc)

@@ -1,8 +1,5 @@
-# One folder per format; each folder is one library.
-file(GLOB format_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT format_dirs)
-foreach(dir IN LISTS format_dirs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# One folder per format; each folder is one library. Listed by name: a missing folder is a
+# configure error, not an exporter silently left out.
+foreach(dir IN ITEMS bmp gltf mdl qc smd)
+  add_subdirectory(${dir})
 endforeach()

@@ -1,11 +1,7 @@
 # libFuzzer targets (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DGOLDBRIDGE_FUZZ=ON.
 # The whole build then carries AddressSanitizer and UndefinedBehaviorSanitizer.
 # fuzz/README.md: seeds (fuzz/make_seeds.sh), run commands and the recorded long runs.
-set(fuzz_readers smd bmp mdl qc gltf)
-# Engineer A's Assimp importer (OBJ, FBX) joins when its library exists.
-if(TARGET goldbridge_import_assimp)
-  list(APPEND fuzz_readers assimp)
-endif()
+set(fuzz_readers smd bmp mdl qc gltf assimp)
 foreach(target IN LISTS fuzz_readers)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -25,11 +25,9 @@ function(gb_add_test)
     PROPERTIES ENVIRONMENT "GOLDBRIDGE_CLI=$<TARGET_FILE:goldbridge>")
 endfunction()
 
-# One folder per area, each with its own CMakeLists.txt calling gb_add_test.
-file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT test_dirs)
-foreach(dir IN LISTS test_dirs)
-  if(NOT dir STREQUAL "support" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# One folder per area, each with its own CMakeLists.txt calling gb_add_test. Listed by name: a
+# missing folder is a configure error, not a suite silently left out.
+foreach(dir IN ITEMS assimp_import batch bmp cli compile compile_anim convert_to_hl core decompile
+    gltf gltf_import malformed mdl pose qc rigging smd textures to_goldsrc)
+  add_subdirectory(${dir})
 endforeach()

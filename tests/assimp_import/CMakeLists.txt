@@ -15,15 +15,8 @@ set(assimp_import_sources
   assimp_import_support.cpp
   image_reader_test.cpp
   picture_header_test.cpp
+  assimp_import_versus_gltf_test.cpp # the same Blender character through glTF and FBX
+  assimp_import_versus_mdl_test.cpp # Assimp's raw texels against our MDL reader's textures
 )
-# The same Blender character through glTF and through FBX.
-if(TARGET goldbridge_import_gltf)
-  list(APPEND assimp_import_sources assimp_import_versus_gltf_test.cpp)
-  list(APPEND assimp_import_libs goldbridge_import_gltf)
-endif()
-# Assimp's raw texels against our own MDL reader's palettised textures.
-if(TARGET goldbridge_import_mdl)
-  list(APPEND assimp_import_sources assimp_import_versus_mdl_test.cpp)
-  list(APPEND assimp_import_libs goldbridge_import_mdl)
-endif()
+list(APPEND assimp_import_libs goldbridge_import_gltf goldbridge_import_mdl)
 gb_add_test(NAME test_assimp_import SOURCES ${assimp_import_sources} LIBS ${assimp_import_libs})

@@ -8,10 +8,7 @@ set(gltf_import_sources
   gltf_import_malformed_test.cpp
   gltf_import_skinning_test.cpp
   gltf_import_support.cpp
+  gltf_import_round_trip_test.cpp # starts from corpus MDLs
 )
-# The round trip starts from corpus MDLs.
-if(TARGET goldbridge_import_mdl)
-  list(APPEND gltf_import_sources gltf_import_round_trip_test.cpp)
-  list(APPEND gltf_import_libs goldbridge_import_mdl)
-endif()
+list(APPEND gltf_import_libs goldbridge_import_mdl)
 gb_add_test(NAME test_gltf_import SOURCES ${gltf_import_sources} LIBS ${gltf_import_libs})

@@ -5,11 +5,7 @@ set(rigging_test_sources
   rebind_test.cpp
   rig_test_scenes.cpp
   skinning_test.cpp
+  rebind_real_skins_test.cpp # real skins from glTF files: the corpus and fixtures/blender
 )
-set(rigging_test_libs goldbridge_core_rigging)
-# Real skins come from glTF files: the corpus and fixtures/blender.
-if(TARGET goldbridge_import_gltf)
-  list(APPEND rigging_test_sources rebind_real_skins_test.cpp)
-  list(APPEND rigging_test_libs goldbridge_import_gltf)
-endif()
+set(rigging_test_libs goldbridge_core_rigging goldbridge_import_gltf)
 gb_add_test(NAME test_rigging SOURCES ${rigging_test_sources} LIBS ${rigging_test_libs})
