@@ -5,10 +5,14 @@
 #include "core/linear_movement.h"
 #include "core/to_goldsrc/prepare.h"
 #include "exporters/gltf/gltf_writer.h"
+#include "exporters/mdl/fit_animation.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
+#include "importers/bmp/bmp_reader.h"
+#include "importers/image/image_reader.h"
 #include "importers/qc/qc_fragment.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace gb::cli {
@@ -58,6 +62,7 @@ void prepare_modern_scene(Scene& scene, const ConvertRequest& request,
   options.rebind.method = parse_rebind_method(request.rebind);
   options.rebind.helper_step = request.helper_step;
   options.textures.max_size = request.max_texture;
+  options.motion = parse_motion_mode(request.motion);
   GoldsrcReport report = prepare_for_goldsrc(scene, options);
   for (std::string& line : report.lines) messages.push_back(request.input.string() + ": " + line);
   const fs::path fragment = fragment_path(request);
@@ -65,6 +70,50 @@ void prepare_modern_scene(Scene& scene, const ConvertRequest& request,
     apply_qc_fragment(scene, fragment);
     messages.push_back(request.input.string() + ": applied " + fragment.string());
   }
+}
+
+// Textures of a lone SMD, found beside it as the SMD names them or with a .bmp, .png or .tga
+// extension: BMPs stay the 8-bit textures they are, others go through the texture step.
+void load_smd_textures(Scene& scene, const fs::path& smd, std::vector<std::string>& messages) {
+  for (Material& material : scene.materials) {
+    const fs::path named = smd.parent_path() / material.name;
+    std::vector<fs::path> candidates{named};
+    for (const char* ext : {".bmp", ".png", ".tga", ".BMP", ".PNG", ".TGA"})
+      candidates.push_back(fs::path(named).replace_extension(ext));
+    std::error_code ec;
+    auto found = std::find_if(candidates.begin(), candidates.end(),
+                              [&](const fs::path& p) { return fs::is_regular_file(p, ec); });
+    if (found == candidates.end()) {
+      messages.push_back(smd.string() + ": texture '" + material.name +
+                         "' not found beside it (.bmp, .png, .tga): a plain colour is used");
+      continue;
+    }
+    scene.images.push_back(extension_of(*found) == ".bmp" ? read_bmp(*found) : read_image(*found));
+    scene.images.back().name = found->filename().string();
+    material.image = int(scene.images.size()) - 1;
+  }
+}
+
+// A lone SMD: a reference SMD becomes a static or skinned model through the same preparation
+// as glTF (one "idle" sequence of its own frame, or its animation when it has several frames).
+void prepare_smd_scene(Scene& scene, const ConvertRequest& request,
+                       std::vector<std::string>& messages) {
+  size_t triangles = 0;
+  for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
+  if (triangles == 0)
+    fail_in_file(request.input.string(),
+                 "an animation SMD (no triangles) is no model by itself: convert or compile the "
+                 "QC that uses it with its reference SMD");
+  for (Animation& animation : scene.animations)
+    if (animation.frame_count() == 1) animation.name = "idle";
+  load_smd_textures(scene, request.input, messages);
+  prepare_modern_scene(scene, request, messages);
+}
+
+CompileOptions compile_options(const ConvertRequest& request) {
+  CompileOptions options;
+  options.source_name = request.input.string();
+  return options;
 }
 
 } // namespace
@@ -80,6 +129,8 @@ fs::path run_convert(const ConvertRequest& request) {
   Scene scene = load_scene(request.input, load);
   if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
     prepare_modern_scene(scene, request, messages);
+  else if ((kind == "mdl" || kind == "qc") && extension_of(request.input) == ".smd")
+    prepare_smd_scene(scene, request, messages);
   if (kind == "glb" || kind == "gltf") {
     GltfWriteOptions options;
     options.scale = request.scale;
@@ -87,10 +138,14 @@ fs::path run_convert(const ConvertRequest& request) {
   } else if (kind == "qc") {
     write_qc_output(std::move(scene), output, request.lossless);
   } else {
-    CompileOptions options;
-    options.source_name = request.input.string();
+    // A scene from a compiled model (an .mdl, or a glTF goldbridge wrote from one) holds its
+    // walks without their travel and the travel in linear_movement: give it back, so that the
+    // compiler's LX/LY/LZ extraction finds the same linear movement (a no-op for other scenes).
+    restore_linear_movement(scene);
     if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
-    write_model_files(serialize_model(compile_model(scene, options)), output);
+    const compiled::Model model = compile_model_fitting(
+        scene, compile_options(request), parse_animation_fit(request.fit_animation), &messages);
+    write_model_files(serialize_model(model), output);
   }
   if (!request.messages)
     for (const std::string& line : local_messages) std::printf("%s\n", line.c_str());

@@ -19,6 +19,8 @@ struct ConvertRequest {
   float helper_step = 0.25f;
   int max_texture = 512;
   int max_bones = 127;
+  std::string motion = "auto";         // root travel: auto | keep | none (root_motion.h)
+  std::string fit_animation = "split"; // a clip over the 16-bit offsets: split | resample
   // QC commands applied to the converted model ($sequence options, events, attachments...);
   // empty = <input stem>.qci beside the input when it exists.
   std::filesystem::path qc_fragment;

@@ -42,6 +42,12 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
       ->check(CLI::Range(8, 4096));
   app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
       ->check(CLI::Range(1, 127));
+  app->add_option("--motion", request.motion,
+                  "Root travel of a looping clip: auto (extract as LX LY), keep, none (remove)")
+      ->check(CLI::IsMember({"auto", "keep", "none"}));
+  app->add_option("--fit-animation", request.fit_animation,
+                  "A clip over the format's 16-bit animation offsets: split (default) or resample")
+      ->check(CLI::IsMember({"split", "resample"}));
 }
 
 } // namespace

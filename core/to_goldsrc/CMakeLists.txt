@@ -6,6 +6,7 @@ add_library(goldbridge_core_to_goldsrc STATIC
   bone_merge.cpp
   missing_uvs.cpp
   prepare.cpp
+  root_motion.cpp
   safe_names.cpp
   sequences_from_animations.cpp
   texture_names.cpp

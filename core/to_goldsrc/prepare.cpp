@@ -58,7 +58,7 @@ GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
   name_textures_for_goldsrc(scene);
   make_textures_indexed(scene, options.textures, &report.lines);
   build_body_parts(scene, options.submodels, options.source, &report.lines);
-  add_sequences_for_animations(scene, &report.lines);
+  add_sequences_for_animations(scene, &report.lines, options.motion);
   return report;
 }
 

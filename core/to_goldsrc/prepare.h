@@ -10,6 +10,7 @@
 #include "core/scene.h"
 #include "core/textures/scene_textures.h"
 #include "core/to_goldsrc/body_parts.h"
+#include "core/to_goldsrc/root_motion.h"
 
 #include <string>
 #include <vector>
@@ -22,7 +23,8 @@ struct GoldsrcOptions {
   RebindOptions rebind;
   TextureOptions textures;
   SubmodelLimits submodels;
-  std::string source; // the input file, for messages
+  MotionMode motion = MotionMode::Auto; // --motion: what happens to root travel
+  std::string source;                   // the input file, for messages
 };
 
 struct GoldsrcReport {

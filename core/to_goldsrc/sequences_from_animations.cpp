@@ -1,6 +1,7 @@
 #include "core/to_goldsrc/sequences_from_animations.h"
 
 #include "core/math.h"
+#include "core/to_goldsrc/root_motion.h"
 #include "core/to_goldsrc/safe_names.h"
 
 #include <cmath>
@@ -63,8 +64,10 @@ void pose_every_bone(Scene& scene) {
   }
 }
 
-void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report) {
-  if (!scene.game.sequences.empty()) return;
+void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report,
+                                  MotionMode motion) {
+  // A scene without bones (a texture-only model) has nothing a sequence could pose.
+  if (!scene.game.sequences.empty() || scene.bones.empty()) return;
   if (scene.animations.empty()) {
     scene.animations.push_back(rest_animation(scene));
     if (report) report->push_back("no animations: sequence \"idle\" holds the rest pose");
@@ -74,17 +77,21 @@ void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report
     names.push_back(safe_name(animation.name, kMaxSequenceName, "sequence"));
   make_names_unique(names, kMaxSequenceName);
   for (size_t i = 0; i < scene.animations.size(); ++i) {
-    const Animation& animation = scene.animations[i];
+    Animation& animation = scene.animations[i];
     Sequence sequence;
     sequence.name = names[i];
     sequence.blends = {int(i)};
     sequence.fps = animation.fps;
-    sequence.loop = animation_loops(scene, animation);
-    if (report)
+    std::vector<std::string> motion_line;
+    choose_root_motion(scene, animation, animation_loops(scene, animation), motion, sequence,
+                       &motion_line);
+    if (report) {
       report->push_back("sequence \"" + sequence.name + "\" from animation \"" + animation.name +
                         "\": " + std::to_string(animation.frame_count()) + " frames at " +
                         std::to_string(int(std::lround(animation.fps))) + " fps" +
                         (sequence.loop ? ", loops" : ""));
+      report->insert(report->end(), motion_line.begin(), motion_line.end());
+    }
     scene.game.sequences.push_back(std::move(sequence));
   }
 }

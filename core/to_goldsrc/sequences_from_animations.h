@@ -4,15 +4,17 @@
 #pragma once
 
 #include "core/scene.h"
+#include "core/to_goldsrc/root_motion.h"
 
 #include <string>
 #include <vector>
 
 namespace gb {
 
-// True when the last frame's pose equals the first's: every rotation within 1 degree and
-// every non-root position within 0.1 units. Root positions are not compared, because a walk
-// cycle travels; its travel is what motion extraction (LX) takes out.
+// True when the last frame's pose equals the first's: every rotation (root bones' included)
+// within 1 degree and every non-root position within 0.1 units. Root positions are not
+// compared, because a walk cycle travels; its travel is what motion extraction (LX LY) takes
+// out (root_motion.h). This is the "otherwise loops" test of issue #17.
 bool animation_loops(const Scene& scene, const Animation& animation);
 
 // Makes every animation pose every bone: a bone glTF or FBX does not animate stays at its rest
@@ -21,8 +23,11 @@ bool animation_loops(const Scene& scene, const Animation& animation);
 void pose_every_bone(Scene& scene);
 
 // Adds one sequence per animation when the scene has none yet (a scene from a QC or an MDL
-// already has its own); a scene without animations gets "idle", one frame of the rest pose,
-// since the engine needs at least one sequence. One report line per sequence.
-void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report);
+// already has its own) and has bones; a scene without animations gets "idle", one frame of the
+// rest pose,
+// since the engine needs at least one sequence. One report line per sequence, and one per clip
+// whose root travels (root_motion.h: extracted as LX LY, kept, or removed, by `motion`).
+void add_sequences_for_animations(Scene& scene, std::vector<std::string>* report,
+                                  MotionMode motion = MotionMode::Auto);
 
 } // namespace gb

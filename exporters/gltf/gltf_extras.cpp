@@ -123,6 +123,20 @@ void sequence_members(JsonWriter& w, const Sequence& s, int index, int blend) {
   w.member("group", s.group);
 }
 
+Json exact_texture_extras(const Image& image) {
+  if (image.format != PixelFormat::Indexed8) return nullptr;
+  static const char* const kHex = "0123456789abcdef";
+  std::string palette;
+  for (uint8_t byte : image.palette) palette += {kHex[byte >> 4], kHex[byte & 15]};
+  Json texture = Json::object();
+  texture["exact_8bit"] = true;
+  texture["palette_colors"] = image.palette_colors;
+  texture["palette"] = palette; // 256 RGB triples, hex
+  Json extras = Json::object();
+  extras["goldbridge_texture"] = std::move(texture);
+  return extras;
+}
+
 void game_data_extras(JsonWriter& w, const Scene& source, double metres_per_unit) {
   const GameData& game = source.game;
   w.begin_object();

@@ -45,6 +45,7 @@ private:
     std::string stem = safe_stem(source.name) + (masked ? "_masked" : "");
     Json json = Json::object();
     json["name"] = stem;
+    if (Json exact = exact_texture_extras(source); !exact.is_null()) json["extras"] = exact;
     doc_.images.push_back(ImageFile{stem + ".png", &source, masked, {}}); // encoded later
     return images_[key] = append(doc_, "images", std::move(json));
   }

@@ -85,5 +85,10 @@ int write_animations(Document& doc, const Scenes& scenes);
 void game_data_extras(JsonWriter& w, const Scene& source, double metres_per_unit);
 // The extras members of a sequence (blend -1: not written), in an object the caller opened.
 void sequence_members(JsonWriter& w, const Sequence& sequence, int index, int blend);
+// Extras of a glTF image made from an Indexed8 scene image (a Half-Life texture): that it is
+// an exact 8-bit texture, and its palette, so that the way back keeps its size and colours
+// (importers/gltf/gltf_game_data.cpp) instead of resizing and re-quantising it. Null for
+// other images.
+Json exact_texture_extras(const Image& image);
 
 } // namespace gb::gltf

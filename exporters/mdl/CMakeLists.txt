@@ -3,6 +3,8 @@
 # sequences and links come from their own files, listed only once they exist so that the
 # library always builds (re-run cmake when they appear).
 add_library(goldbridge_export_mdl STATIC
+  anim_offsets.cpp
+  fit_animation.cpp
   geometry.cpp
   mdl_compiler.cpp
   serialize.cpp

@@ -4,6 +4,7 @@
 // geometry step where the SMD that breaks them is known.
 #include "exporters/mdl/mdl_compiler.h"
 #include "core/error.h"
+#include "exporters/mdl/anim_offsets.h"
 #include "exporters/mdl/compile_steps.h"
 #include "exporters/mdl/geometry_steps.h"
 #include "formats/mdl/mdl_layout.h"
@@ -58,13 +59,32 @@ void check_model_limits(const compiled::Model& model, const CompileOptions& opti
                 "use fewer blend SMDs");
     check_count(options, size_t(std::max(0, seq.frame_count)), mdl::kMaxFrames, "frames " + which,
                 "split the animation");
+    const size_t offset = compile::largest_channel_offset(seq, model.bones.size());
+    if (options.check_channel_offsets && offset > compile::kMaxChannelOffset)
+      fail_in_file(options.source_name,
+                   "sequence '" + seq.name + "': its animation needs channel offsets up to " +
+                       std::to_string(offset) + " bytes, the format's 16-bit offsets reach " +
+                       std::to_string(compile::kMaxChannelOffset) +
+                       "; split the sequence into shorter ones (goldbridge convert does it)");
   }
+}
+
+// A scene with triangles that no body part shows would compile to a model with nothing to
+// draw (a lone SMD once did); refuse it instead.
+void check_body_parts(const Scene& scene, const CompileOptions& options) {
+  size_t meshes = 0;
+  for (const Mesh& mesh : scene.meshes) meshes += mesh.triangles.empty() ? 0 : 1;
+  if (meshes > 0 && scene.game.body_parts.empty())
+    fail_in_file(options.source_name, "the scene has " + std::to_string(meshes) +
+                                          " meshes but no body parts, so the model would show "
+                                          "nothing; add $body lines (or convert from a mesh file)");
 }
 
 } // namespace
 
 compiled::Model compile_model(const Scene& scene, const CompileOptions& options,
                               std::vector<std::string>* messages) {
+  check_body_parts(scene, options);
   compiled::Model model;
   model.name = header_name(scene, options, messages);
   const compile::BoneTable table = compile::build_bone_table(scene, options, messages);

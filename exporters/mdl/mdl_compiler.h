@@ -17,6 +17,9 @@ struct CompileOptions {
   bool ignore_parent_errors = false; // -i
   std::vector<std::pair<std::string, std::string>> texture_replacements; // -t tex [src]
   std::string source_name; // the QC or source file, for messages
+  // Refuse a sequence whose channel streams cannot all start within the format's 16-bit
+  // offsets; compile_model_fitting (fit_animation.h) turns it off while it fits them.
+  bool check_channel_offsets = true;
 };
 
 // Checks every engine limit first; throws gb::Error naming the SMD or texture, the count, the

@@ -2,6 +2,7 @@
 // mdl-v10.md §14: every struct zeroed before it is filled, every block 4-byte aligned, header
 // `length` exact, pixel data last, sound fields and every field Valve leaves unset at 0.
 #include "core/error.h"
+#include "exporters/mdl/anim_offsets.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/mdl/serialize_writer.h"
 
@@ -25,29 +26,27 @@ int32_t write_animation_block(ByteWriter& out, const compiled::Sequence& sequenc
   const int32_t index = out.offset();
   const size_t entries_at = out.reserve(sequence.blends.size() * bone_count * sizeof(mdl::Anim));
   out.align4();
-  for (size_t b = 0; b < sequence.blends.size(); ++b) {
+  for (size_t b = 0; b < sequence.blends.size(); ++b)
     if (sequence.blends[b].size() != bone_count)
       fail_in_file(file, "sequence '" + sequence.name + "' blend " + std::to_string(b) + " has " +
                              std::to_string(sequence.blends[b].size()) + " bones, the model " +
                              std::to_string(bone_count));
-    for (size_t bone = 0; bone < bone_count; ++bone) {
-      const size_t entry_at = entries_at + (b * bone_count + bone) * sizeof(mdl::Anim);
-      auto anim = zeroed<mdl::Anim>();
-      for (int c = 0; c < 6; ++c) {
-        const std::vector<uint16_t>& stream = sequence.blends[b][bone].channels[size_t(c)];
-        if (stream.empty()) continue;
-        const size_t distance = out.size() - entry_at;
-        if (distance > 65535)
-          fail_in_file(file, "sequence '" + sequence.name + "': the animation of bone " +
-                                 std::to_string(bone) + " starts " + std::to_string(distance) +
-                                 " bytes after its entry, more than 65535; shorten the "
-                                 "sequence or split it");
-        anim.offset[c] = uint16_t(distance);
-        out.append_bytes(stream.data(), stream.size() * sizeof(uint16_t));
-      }
-      out.put_at(entry_at, anim);
-    }
+  std::vector<mdl::Anim> entries(sequence.blends.size() * bone_count, zeroed<mdl::Anim>());
+  for (const compile::StreamSlot& slot : compile::channel_stream_order(sequence, bone_count)) {
+    const size_t entry = slot.blend * bone_count + slot.bone;
+    const size_t distance = out.size() - (entries_at + entry * sizeof(mdl::Anim));
+    if (distance > compile::kMaxChannelOffset)
+      fail_in_file(file, "sequence '" + sequence.name + "': the animation of bone " +
+                             std::to_string(slot.bone) + " starts " + std::to_string(distance) +
+                             " bytes after its entry, more than 65535; shorten the "
+                             "sequence or split it");
+    entries[entry].offset[slot.channel] = uint16_t(distance);
+    const std::vector<uint16_t>& stream =
+        sequence.blends[slot.blend][slot.bone].channels[size_t(slot.channel)];
+    out.append_bytes(stream.data(), stream.size() * sizeof(uint16_t));
   }
+  for (size_t entry = 0; entry < entries.size(); ++entry)
+    out.put_at(entries_at + entry * sizeof(mdl::Anim), entries[entry]);
   out.align4();
   return index;
 }

@@ -8,6 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
+#include <map>
+
 namespace gb::gltf_in {
 namespace {
 
@@ -192,6 +196,50 @@ const tinygltf::Scene* default_scene(const Context& ctx) {
 }
 
 } // namespace
+
+void restore_exact_texture(Context& ctx, const tinygltf::Image& source, size_t index,
+                           Image& image) {
+  const Json extras = parse(source.extras_json_string);
+  const Json texture = get(extras, "goldbridge_texture", Json::object());
+  const std::string hex = get(texture, "palette", std::string());
+  if (!get(texture, "exact_8bit", false) || image.format != PixelFormat::Rgba8) return;
+  const bool hex_bytes =
+      hex.size() == 768 * 2 && hex.find_first_not_of("0123456789abcdef") == std::string::npos;
+  if (!hex_bytes) {
+    ctx.warn("image " + std::to_string(index) + " (" + image.name +
+             "): extras.goldbridge_texture.palette is not 768 hex bytes; texture re-quantised");
+    return;
+  }
+  auto nibble = [&](size_t i) { return hex[i] <= '9' ? hex[i] - '0' : hex[i] - 'a' + 10; };
+  std::array<uint8_t, 768> palette{};
+  for (size_t i = 0; i < palette.size(); ++i)
+    palette[i] = uint8_t(nibble(i * 2) << 4 | nibble(i * 2 + 1));
+  // Each texel back to the first palette entry of its colour; a transparent one is index 255
+  // (the masked rule the writer's tRNS chunk expressed).
+  std::map<uint32_t, uint8_t> index_of;
+  for (int c = 255; c >= 0; --c)
+    index_of[uint32_t(palette[size_t(c) * 3]) << 16 | uint32_t(palette[size_t(c) * 3 + 1]) << 8 |
+             palette[size_t(c) * 3 + 2]] = uint8_t(c);
+  std::vector<uint8_t> indices(image.pixels.size() / 4);
+  for (size_t p = 0; p < indices.size(); ++p) {
+    const uint8_t* rgba = &image.pixels[p * 4];
+    if (rgba[3] < 128) {
+      indices[p] = 255;
+      continue;
+    }
+    const auto found = index_of.find(uint32_t(rgba[0]) << 16 | uint32_t(rgba[1]) << 8 | rgba[2]);
+    if (found == index_of.end()) {
+      ctx.warn("image " + std::to_string(index) + " (" + image.name +
+               "): a texel is not in its exact 8-bit palette; texture re-quantised");
+      return;
+    }
+    indices[p] = found->second;
+  }
+  image.format = PixelFormat::Indexed8;
+  image.pixels = std::move(indices);
+  image.palette = palette;
+  image.palette_colors = std::clamp(get(texture, "palette_colors", 256), 1, 256);
+}
 
 std::vector<float> animation_rates(const Context& ctx, float fallback) {
   std::vector<float> rates;

@@ -111,6 +111,10 @@ std::vector<int> read_animations(Context& ctx, const NodeTree& tree, const Skele
 // ---- gltf_game_data.cpp ----
 // Sampling rate per glTF animation (goldbridge extras, else the option).
 std::vector<float> animation_rates(const Context& ctx, float fallback);
+// An image our writer marked as an exact 8-bit texture (extras.goldbridge_texture) made
+// Indexed8 again with its palette; others, and a marked image whose texels are not all in the
+// palette (edited since), are left RGBA with a warning.
+void restore_exact_texture(Context& ctx, const tinygltf::Image& source, size_t index, Image& image);
 // GameData, animation names and linear movement from goldbridge extras, when present.
 void restore_game_data(Context& ctx, const std::vector<int>& mesh_of_node,
                        const std::vector<int>& animation_of_gltf, Scene& scene);

@@ -35,6 +35,7 @@ Image convert_image(Context& ctx, const tinygltf::Image& source, size_t index) {
   // 16-bit PNGs: keep the high byte (little-endian storage from stb).
   for (size_t i = 0; i < pixels * 4; ++i)
     image.pixels[i] = bytes == 2 ? source.image[i * 2 + 1] : source.image[i];
+  restore_exact_texture(ctx, source, index, image);
   return image;
 }
 

@@ -27,8 +27,10 @@ public:
     if (existing) { // a fragment adds to the sequence the conversion made (fps, loop)
       seq_ = *existing;
       seq_.blends.clear();
+      seq_.motion = 0; // motion flags the fragment gives replace the conversion's (issue #17)
     }
     while (auto token = next_token()) option(*token);
+    if (existing && !motion_given_) seq_.motion = existing->motion;
     if (depth_ > 0)
       fail_at_line(command.file, command.line, command.column,
                    "$sequence \"" + seq_.name + "\": { not closed before the end of the file");
@@ -151,6 +153,7 @@ private:
       if (word == "rtransition") seq_.reversible = true;
     } else if (uint32_t flag = motion_flag(token.text)) {
       seq_.motion |= flag;
+      motion_given_ = true;
     } else if (word == "animation") {
       seq_.blends.push_back(load_animation(state_, argument("an animation SMD name")));
     } else if (starts_with_ignore_case(token.text, "ACT_")) {
@@ -166,6 +169,7 @@ private:
   int depth_ = 0;
   bool opened_ = false;
   bool fps_given_ = false;
+  bool motion_given_ = false;
   int blend_count_ = 0;
 };
 

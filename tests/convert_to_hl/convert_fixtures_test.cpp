@@ -155,8 +155,15 @@ TEST(ConvertFixtures, CharacterWalksTowardsTheEnginesForward) {
     if (c.model.sequences[s].name == "walk") walk = int(s);
   ASSERT_GE(walk, 0);
   const int frames = c.model.sequences[size_t(walk)].frame_count;
+  // The walk loops, so its travel is extracted (LX LY): the engine moves the entity along
+  // linear_movement, a 1.2 m stride all along +X.
+  const compiled::Sequence& sequence = c.model.sequences[size_t(walk)];
+  EXPECT_NEAR(sequence.linear_movement.x, 1.2 / 0.0254, 0.05);
+  EXPECT_NEAR(sequence.linear_movement.y, 0.0, 0.05);
+  const float half = float(frames / 2) / float(frames - 1);
   const glm::vec3 start = mdl::sequence_pose(c.model, walk, 0, 0)[0].position;
-  const glm::vec3 middle = mdl::sequence_pose(c.model, walk, 0, frames / 2)[0].position;
+  const glm::vec3 middle = mdl::sequence_pose(c.model, walk, 0, frames / 2)[0].position +
+                           sequence.linear_movement * half;
   // Half a 1.2 m stride is about 23.6 units, all of it along +X.
   EXPECT_NEAR(middle.x - start.x, 0.6 / 0.0254, 1.0);
   EXPECT_NEAR(middle.y - start.y, 0.0, 0.5);

@@ -6,6 +6,7 @@
 #include "cli/convert_command.h"
 #include "core/file_source.h"
 #include "importers/mdl/mdl_reader.h"
+#include "tests/decompile/model_equivalence.h"
 #include "tests/pose/model_vs_model.h"
 #include "tests/support/test_support.h"
 
@@ -15,86 +16,10 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-const char* const kModels[] = {
-    "mdl/assimp-hl1/blend_additive.mdl",
-    "mdl/assimp-hl1/chrome_sphere.mdl",
-    "mdl/assimp-hl1/duplicate_bodyparts.mdl",
-    "mdl/assimp-hl1/duplicate_sequence_groups/duplicate_sequence_groups.mdl",
-    "mdl/assimp-hl1/duplicate_sequences.mdl",
-    "mdl/assimp-hl1/man.mdl",
-    "mdl/assimp-hl1/sequence_transitions.mdl",
-    "mdl/ns/b_sentry.mdl",
-    "mdl/ns/bilebomb.mdl",
-    "mdl/ns/co_niveus/plant_pod2.mdl",
-    "mdl/ns/hive.mdl",
-    "mdl/ns/ns_tanith/1wall3.mdl",
-    "mdl/ns/null.mdl",
-    "mdl/ns/player/soldier/soldier.mdl",
-    "mdl/ns/v_hmg.mdl",
-    "mdl/ns/w_catalyst.mdl",
-    "mdl/ns/w_kn.mdl",
-    "reference-mdl/cube.mdl",
-    "reference-mdl/headcrab.mdl",
-    "reference-mdl/osprey.mdl",
-    "reference-mdl/player_gordon.mdl",
-    "reference-mdl/scientist_cower_ld.mdl",
-    "reference-mdl/strooper.mdl",
-    "reference-mdl/v_shotgun_guard_ld.mdl",
-    "reference-mdl/w_pcv.mdl",
-};
-
-void expect_same_skeleton(const gb::compiled::Model& a, const gb::compiled::Model& b) {
-  ASSERT_EQ(a.bones.size(), b.bones.size());
-  for (size_t i = 0; i < a.bones.size(); ++i) {
-    EXPECT_EQ(a.bones[i].name, b.bones[i].name) << i;
-    EXPECT_EQ(a.bones[i].parent, b.bones[i].parent) << a.bones[i].name;
-  }
-}
-
-void expect_same_sequences(const gb::compiled::Model& a, const gb::compiled::Model& b) {
-  ASSERT_EQ(a.sequences.size(), b.sequences.size());
-  for (size_t i = 0; i < a.sequences.size(); ++i) {
-    const auto& x = a.sequences[i];
-    const auto& y = b.sequences[i];
-    SCOPED_TRACE(x.name);
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.frame_count, y.frame_count);
-    EXPECT_EQ(x.fps, y.fps);
-    EXPECT_EQ(x.flags, y.flags);
-    EXPECT_EQ(x.activity, y.activity);
-    EXPECT_EQ(x.activity_weight, y.activity_weight);
-    EXPECT_EQ(x.motion_type, y.motion_type);
-    EXPECT_EQ(x.blends.size(), y.blends.size());
-    EXPECT_EQ(x.entry_node, y.entry_node);
-    EXPECT_EQ(x.exit_node, y.exit_node);
-    EXPECT_EQ(x.node_flags, y.node_flags);
-    EXPECT_LT(glm::distance(x.linear_movement, y.linear_movement), 0.05f);
-    ASSERT_EQ(x.events.size(), y.events.size());
-    for (size_t e = 0; e < x.events.size(); ++e) {
-      EXPECT_EQ(x.events[e].frame, y.events[e].frame);
-      EXPECT_EQ(x.events[e].event, y.events[e].event);
-      EXPECT_EQ(x.events[e].options, y.events[e].options);
-    }
-  }
-}
-
-void expect_same_textures(const gb::compiled::Model& a, const gb::compiled::Model& b) {
-  ASSERT_EQ(a.textures.size(), b.textures.size());
-  for (size_t i = 0; i < a.textures.size(); ++i) {
-    SCOPED_TRACE(a.textures[i].name);
-    EXPECT_EQ(a.textures[i].name, b.textures[i].name);
-    EXPECT_EQ(a.textures[i].flags, b.textures[i].flags);
-    EXPECT_EQ(a.textures[i].width, b.textures[i].width);
-    EXPECT_EQ(a.textures[i].height, b.textures[i].height);
-    EXPECT_TRUE(a.textures[i].pixels == b.textures[i].pixels) << "pixels differ";
-    EXPECT_TRUE(a.textures[i].palette == b.textures[i].palette) << "palette differs";
-  }
-  EXPECT_EQ(a.skin_families, b.skin_families);
-}
-
-} // namespace
+using gb::test::expect_same_sequences;
+using gb::test::expect_same_skeleton;
+using gb::test::expect_same_textures;
+using gb::test::kCorpusModels;
 
 void expect_round_trip(const fs::path& model, const fs::path& out) {
   gb::DiskFileSource disk;
@@ -127,7 +52,7 @@ void expect_round_trip(const fs::path& model, const fs::path& out) {
 TEST(DecompileRoundTrip, EveryCorpusModelRecompilesToAnEquivalentModel) {
   GB_REQUIRE_CORPUS(corpus);
   gb::DiskFileSource disk;
-  for (const char* relative : kModels) {
+  for (const char* relative : kCorpusModels) {
     SCOPED_TRACE(relative);
     const fs::path model = corpus / relative;
     expect_round_trip(model, gb::test::scratch_dir("decompile_" + model.stem().string()));

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 namespace gb {
 namespace {
 
@@ -98,10 +100,13 @@ TEST(Sequences, OnePerAnimationWithSafeNamesRatesAndLoops) {
   EXPECT_EQ(scene.game.sequences[1].name, "Armature_wave");
   EXPECT_EQ(scene.game.sequences[2].name, "Armature_walk_2");
   EXPECT_TRUE(scene.game.sequences[0].loop) << "root travel is not compared";
+  // ...it is extracted instead (issue #17): the walk travels and otherwise loops.
+  EXPECT_EQ(scene.game.sequences[0].motion, uint32_t(kMotionLX | kMotionLY));
+  EXPECT_EQ(scene.game.sequences[1].motion, 0u);
   EXPECT_FALSE(scene.game.sequences[1].loop) << "ends bent";
   EXPECT_EQ(scene.game.sequences[1].fps, 24.0f);
   EXPECT_EQ(scene.game.sequences[1].blends, std::vector<int>{1});
-  EXPECT_EQ(report.size(), 3u);
+  EXPECT_EQ(report.size(), 4u); // three sequences and the walk's travel
 }
 
 TEST(Sequences, RestPoseIdleWhenThereAreNoAnimationsAndNothingWhenSequencesExist) {
@@ -133,6 +138,44 @@ TEST(Sequences, BonesTheSourceDoesNotAnimateStayAtRest) {
   EXPECT_EQ(scene.animations[0].bone_present, (std::vector<uint8_t>{1, 1}));
   for (int f = 0; f < 3; ++f) EXPECT_EQ(scene.animations[0].pose(f, 0), scene.bones[0].rest);
   EXPECT_EQ(scene.animations[0].pose(2, 1).rotation.x, 0.5f);
+}
+
+} // namespace
+} // namespace gb
+
+namespace gb {
+namespace {
+
+// A stair climb ends higher than it starts: the vertical travel is extracted too (LZ).
+TEST(RootMotion, ClipEndingHigherGetsLzAndNoneRemovesTheTravel) {
+  const auto climb = [](const Scene& scene) {
+    Animation a;
+    a.name = "climb";
+    a.bone_count = int(scene.bones.size());
+    a.bone_present.assign(scene.bones.size(), 1);
+    for (int f = 0; f < 11; ++f) {
+      a.poses.push_back({{0, -3.0f * float(f), 1.5f * float(f)}, {0, 0, 0}});
+      a.poses.push_back({{0, 0, 10}, {0.3f * std::sin(float(f) * 3.14159f / 10.0f), 0, 0}});
+    }
+    return a;
+  };
+  Scene scene = two_bone_scene();
+  scene.animations.push_back(climb(scene));
+  std::vector<std::string> report;
+  add_sequences_for_animations(scene, &report);
+  ASSERT_EQ(scene.game.sequences.size(), 1u);
+  EXPECT_TRUE(scene.game.sequences[0].loop);
+  EXPECT_EQ(scene.game.sequences[0].motion, uint32_t(kMotionLX | kMotionLY | kMotionLZ));
+  ASSERT_EQ(report.size(), 2u);
+  EXPECT_NE(report[1].find("extracted as LX LY LZ"), std::string::npos) << report[1];
+
+  Scene in_place = two_bone_scene();
+  in_place.animations.push_back(climb(in_place));
+  add_sequences_for_animations(in_place, nullptr, MotionMode::None);
+  EXPECT_TRUE(in_place.game.sequences[0].loop);
+  EXPECT_EQ(in_place.game.sequences[0].motion, 0u);
+  const Animation& a = in_place.animations[0];
+  EXPECT_LT(glm::distance(a.pose(10, 0).position, a.pose(0, 0).position), 1e-4f);
 }
 
 } // namespace
