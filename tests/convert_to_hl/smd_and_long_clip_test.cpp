@@ -270,11 +270,15 @@ size_t valve_order_largest_offset(const compiled::Sequence& sequence, size_t bon
 // Three bones hold nearly all the data, first in Valve's order: the streams of the still bones
 // after them would start too far from their entries. Ordering the streams alone fits the clip,
 // without splitting it, and the model poses as the source.
+// Chosen so that the three bones' 18 streams (about 2 bytes a frame each) overflow Valve's
+// order by less than one stream.
+constexpr int kFewBonesFrames = 1550;
+
 TEST(LongClip, OrderingTheChannelDataFitsAClipWhoseDataSitsOnFewBones) {
-  const Scene source = long_clip_scene(kBones, 1800, 3);
+  const Scene source = long_clip_scene(kBones, kFewBonesFrames, 3);
   const fs::path glb = scratch_dir("long_clip_order") / "fewbones.glb";
   write_gltf(source, glb);
-  Scene valve_order = long_clip_scene(kBones, 1800, 3);
+  Scene valve_order = long_clip_scene(kBones, kFewBonesFrames, 3);
   GoldsrcOptions prepare;
   prepare_for_goldsrc(valve_order, prepare);
   const compiled::Model compiled = compile_model(valve_order, {}); // fits: no error
@@ -282,8 +286,8 @@ TEST(LongClip, OrderingTheChannelDataFitsAClipWhoseDataSitsOnFewBones) {
   const Converted c = convert(glb, glb.parent_path() / "fewbones.mdl");
   ASSERT_EQ(c.model.sequences.size(), 1u);
   EXPECT_FALSE(has_line(c.messages, "split into"));
-  EXPECT_EQ(c.model.sequences[0].frame_count, 1800);
-  for (int frame : {0, 900, 1799}) {
+  EXPECT_EQ(c.model.sequences[0].frame_count, kFewBonesFrames);
+  for (int frame : {0, kFewBonesFrames / 2, kFewBonesFrames - 1}) {
     const std::vector<BonePose> pose = mdl::sequence_pose(c.model, 0, 0, frame);
     const glm::vec3 p = source.animations[0].pose(frame, 1).position; // bone1: moves, not turned
     const glm::vec3 q = pose[1].position;
