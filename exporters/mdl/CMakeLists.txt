@@ -1,8 +1,10 @@
 # QC scene -> compiled model -> .mdl bytes -> files: geometry, textures, strips, the bone
 # table, sequences and their animation, links, serialisation and file writing.
 add_library(goldbridge_export_mdl STATIC
+  anim_offsets.cpp
   anim_rle.cpp
   bone_table.cpp
+  fit_animation.cpp
   geometry.cpp
   links.cpp
   links_hitboxes.cpp
