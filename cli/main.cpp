@@ -6,7 +6,9 @@
 #include "cli/convert_command.h"
 #include "cli/info.h"
 #include "cli/load_scene.h"
+#include "core/child_process.h"
 #include "core/error.h"
+#include "importers/assimp/assimp_guard.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -47,6 +49,9 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
 } // namespace
 
 int main(int argc, char** argv) {
+  // Every Assimp import runs first in this program started again on a hidden command.
+  if (argc >= 2 && argv[1] == gb::kAssimpCheckCommand) gb::run_assimp_check(argc - 2, argv + 2);
+  gb::set_assimp_guard_program(gb::own_executable());
   CLI::App app{"goldbridge: bridge glTF/OBJ/FBX and the Half-Life (GoldSrc) model pipeline"};
   app.require_subcommand(1);
 

@@ -11,6 +11,7 @@ find_library(GOLDBRIDGE_ASSIMP_LIBRARY NAMES assimp REQUIRED)
 add_library(goldbridge_import_assimp STATIC
   assimp_animations.cpp
   assimp_frame.cpp
+  assimp_guard.cpp
   assimp_load.cpp
   assimp_materials.cpp
   assimp_meshes.cpp

@@ -37,9 +37,19 @@ struct Context {
 // on `bytes` named `name`; the importer owns the scene. Assimp's failures become gb::Error.
 const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const std::string& name,
                           Context& ctx);
+// Assimp's own read of `bytes` (the steps above), with companions through `ctx`; null when
+// Assimp refuses the file (its error string says why). Nothing checked before, nothing after.
+const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes,
+                                const std::string& name, const Context& ctx);
 // UTF-16 text with a byte order mark as UTF-8 (Assimp's OBJ reader sees no lines otherwise);
 // anything else unchanged.
 std::string utf8_from_utf16(std::string bytes);
+
+// ---- assimp_guard.cpp ----
+// Runs read_with_assimp in a child process (goldbridge's hidden command) when a guard program
+// is known; a crash, a hang or a refusal there is ctx.fail with Assimp's message or how the
+// child ended. Returns when the child read the file (or nothing could guard it).
+void check_assimp_reads_it(const std::string& bytes, const std::string& name, const Context& ctx);
 
 // ---- assimp_frame.cpp ----
 // The change from the file's axes and units to the scene's (Y up, +Z front, metres):

@@ -2,12 +2,10 @@
 // found below the model's folder ignoring case, nothing at all when reading from memory.
 #include "importers/assimp/assimp_internal.h"
 
-#include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "importers/assimp/fbx_binary_check.h"
 
-#include <chrono>
 #include <optional>
 
 #include <assimp/IOSystem.hpp>
@@ -121,14 +119,6 @@ std::string utf8_from_utf16(std::string bytes) {
   return out;
 }
 
-namespace {
-
-// Hostile files make Debian's libassimp abort (an ai_assert in the binary FBX tokenizer), hang,
-// or leak what it had built before its error, which would end goldbridge (or every file of a
-// batch). Each import is first run in a child process; only when it succeeds there does the
-// real import run here. A failure there is reported with Assimp's own message.
-constexpr std::chrono::milliseconds import_time_limit{120'000};
-
 const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes,
                                 const std::string& name, const Context& ctx) {
   // One node per FBX model instead of a chain of "$AssimpFbx$" pivot helpers, so that bones
@@ -139,26 +129,6 @@ const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& b
                          aiProcess_GenSmoothNormals | aiProcess_ValidateDataStructure;
   return importer.ReadFile(name, steps);
 }
-
-void check_assimp_reads_it(const std::string& bytes, const std::string& name, const Context& ctx) {
-  constexpr int read = 0, refused = 3; // any other end is a crash, whatever its exit code
-  const ChildOutcome trial = run_in_child(
-      [&](std::string& error) {
-        Assimp::Importer importer;
-        if (read_with_assimp(importer, bytes, name, ctx)) return read;
-        error = importer.GetErrorString();
-        return refused;
-      },
-      import_time_limit);
-  if (trial.end == ChildOutcome::End::NotStarted) return; // no fork: the import runs unguarded
-  if (trial.end == ChildOutcome::End::Exited && trial.code == read) return;
-  if (trial.end == ChildOutcome::End::Exited && trial.code == refused)
-    ctx.fail("Assimp cannot read it: " + trial.message);
-  ctx.fail("Assimp cannot read it: the import was stopped by " +
-           describe_child_end(trial, import_time_limit) + " (a damaged or hostile file)");
-}
-
-} // namespace
 
 const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const std::string& name,
                           Context& ctx) {

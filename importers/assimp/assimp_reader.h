@@ -34,7 +34,8 @@
 // Errors (Assimp's own message, e.g. for FBX older than 2011; no meshes; damaged references)
 // are gb::Error naming the file. A binary FBX whose record or property lengths run past their
 // parent is refused at that byte before Assimp sees it, and every import runs first in a child
-// process: when Assimp crashes or hangs there (120 s) the file is refused and goldbridge lives.
+// process (assimp_guard.h): when Assimp crashes or hangs there (120 s) the file is refused and
+// goldbridge lives.
 #pragma once
 
 #include "core/scene.h"
