@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <optional>
 #include <vector>
@@ -63,6 +64,13 @@ void set_assimp_guard_program(std::string program) {
 }
 
 [[noreturn]] void run_assimp_check(int argc, char** argv) {
+  // Ctrl-C reaches this child too (the terminal signals the whole process group), but stopping
+  // is the parent's decision: batch finishes its in-flight files. The alarm ends this process
+  // at the time limit even when the parent is gone.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGALRM, SIG_DFL);
+  alarm(unsigned(import_time_limit.count() / 1000) + 5);
   // Standard output carries the message alone: whatever libassimp prints goes to stderr.
   const int message_out = dup(STDOUT_FILENO);
   dup2(STDERR_FILENO, STDOUT_FILENO);

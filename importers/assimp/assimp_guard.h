@@ -16,7 +16,8 @@ namespace gb {
 // `goldbridge __assimp-check NAME [FOLDER]`, not listed in --help: the bytes of the model named
 // NAME (its extension is Assimp's format hint) on standard input; companions (.mtl, .bin) are
 // looked up in FOLDER when given. Exit status 0: Assimp read it; 3: Assimp refused it, its
-// message on standard output; anything else (a signal, another status) is a crash.
+// message on standard output; anything else (a signal, another status) is a crash. It ignores
+// SIGINT and SIGTERM (its caller decides when to stop) and ends itself past the time limit.
 inline constexpr std::string_view kAssimpCheckCommand = "__assimp-check";
 
 // The hidden command; argv holds the arguments after its name. Never returns.

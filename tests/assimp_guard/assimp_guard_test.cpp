@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <random>
@@ -21,6 +22,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 namespace {
 
@@ -82,6 +88,50 @@ TEST(AssimpGuard, HiddenCommandReadsRefusesAndIsNotListed) {
   const RunResult help = run_cli("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_EQ(help.output.find("assimp-check"), std::string::npos) << help.output;
+}
+
+bool ignores_interrupt(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigIgn:", 0) == 0) return std::stoull(line.substr(7), nullptr, 16) & 2u;
+  return false;
+}
+
+// Ctrl-C signals the whole process group: the child must not die of it while batch finishes
+// its in-flight files. Started here with SIGINT at its default action, the hidden command is
+// sent SIGINT once it has set itself up, then given its model: it reads it all the same.
+TEST(AssimpGuard, HiddenCommandOutlivesAnInterrupt) {
+  ASSERT_FALSE(cli_path().empty()) << "GOLDBRIDGE_CLI is not set (run through ctest)";
+  int input[2];
+  ASSERT_EQ(pipe(input), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, input[0], STDIN_FILENO);
+  posix_spawn_file_actions_addclose(&actions, input[1]);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t interrupt;
+  sigemptyset(&interrupt);
+  sigaddset(&interrupt, SIGINT);
+  posix_spawnattr_setsigdefault(&attributes, &interrupt);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  std::string cli = cli_path().string();
+  std::vector<char*> argv{cli.data(), const_cast<char*>("__assimp-check"),
+                          const_cast<char*>("quad.obj"), nullptr};
+  pid_t child = -1;
+  ASSERT_EQ(posix_spawn(&child, cli.c_str(), &actions, &attributes, argv.data(), environ), 0);
+  posix_spawnattr_destroy(&attributes);
+  posix_spawn_file_actions_destroy(&actions);
+  close(input[0]);
+  for (int tries = 0; tries < 6000 && !ignores_interrupt(child); ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(ignores_interrupt(child));
+  kill(child, SIGINT);
+  EXPECT_EQ(write(input[1], kQuad.data(), kQuad.size()), ssize_t(kQuad.size()));
+  close(input[1]);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
 }
 
 TEST(AssimpGuard, GuardProgramGetsTheModelAndItsEndIsReported) {
