@@ -11,6 +11,11 @@ foreach(target IN LISTS fuzz_readers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${target} PRIVATE goldbridge_import_${target})
 endforeach()
+# Its Assimp reads are guarded by the goldbridge of the same build (fuzz_assimp.cpp).
+if(TARGET fuzz_assimp)
+  target_compile_definitions(fuzz_assimp PRIVATE GOLDBRIDGE_FUZZ_CLI="$<TARGET_FILE:goldbridge>")
+  add_dependencies(fuzz_assimp goldbridge)
+endif()
 
 # Every fuzz target at once, for scripts/sanitize.sh.
 add_custom_target(goldbridge_fuzz_targets)

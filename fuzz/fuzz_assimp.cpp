@@ -1,12 +1,17 @@
 // libFuzzer target: the Assimp import path (engineer A's importers/assimp) on arbitrary bytes,
 // with the format hint taken from the bytes: FBX (binary magic or an ASCII FBX header
-// section) as "fuzz.fbx", everything else as "fuzz.obj". Only gb::Error may come out; a crash
-// inside Assimp itself is reported, not patched here.
+// section) as "fuzz.fbx", everything else as "fuzz.obj". Only gb::Error may come out.
+//
+// Each input's Assimp read runs first in the goldbridge of this build, as it does in the
+// command (importers/assimp/assimp_guard.h): a crash of libassimp there refuses the input
+// and the fuzzing goes on; what our importer does with a scene Assimp read is fuzzed here.
 #include "core/error.h"
+#include "importers/assimp/assimp_guard.h"
 #include "importers/assimp/assimp_reader.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <span>
 #include <string_view>
 
@@ -18,6 +23,11 @@ bool looks_like_fbx(std::string_view bytes) {
 }
 
 } // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (!std::getenv("GOLDBRIDGE_CLI")) gb::set_assimp_guard_program(GOLDBRIDGE_FUZZ_CLI);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
