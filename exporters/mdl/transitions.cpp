@@ -1,7 +1,8 @@
-// Transition table (studiomdl-behaviour.md §12, mdl-v10.md §8). Valve's two quirks are kept on
+// Transition table (studiomdl-behaviour.md §12, mdl-v10.md §8). Valve's rules are kept on
 // purpose so that tables match Valve-compiled models byte for byte: the node count is the
-// largest *entry* node (routes into exit-only nodes beyond it are dropped), and node N is never
-// tried as an intermediate step.
+// largest *entry* node (routes into exit-only nodes beyond it are dropped), a node's route to
+// itself is never filled, node N is never tried as an intermediate step, and the routes a pass
+// finds are used only from the next pass on.
 #include "core/error.h"
 #include "exporters/mdl/sequence_steps.h"
 #include "formats/mdl/mdl_layout.h"
@@ -27,21 +28,27 @@ void add_direct_routes(const std::vector<compiled::Sequence>& sequences, Routes&
   }
 }
 
-// One pass: each pair without a route takes the first hop toward the first intermediate k
-// (1..nodes-1) that it reaches and that reaches the target. Updates are seen at once.
+// One pass, as Valve's studiomdl fills it: each pair i != j without a route takes the first hop
+// toward the first intermediate k (1..nodes-1, never node `nodes`) that i reaches and that
+// reaches j. Only routes known before the pass count; the routes found take effect when the
+// pass ends, so a route of n steps is found in pass n - 1.
 bool add_indirect_routes(Routes& routes, int nodes) {
-  bool changed = false;
+  struct Found {
+    int from, to;
+    uint8_t hop;
+  };
+  std::vector<Found> found;
   for (int i = 1; i <= nodes; ++i)
     for (int j = 1; j <= nodes; ++j) {
-      if (routes.at(i, j) != 0) continue;
+      if (i == j || routes.at(i, j) != 0) continue;
       for (int k = 1; k < nodes; ++k)
         if (routes.at(i, k) != 0 && routes.at(k, j) != 0) {
-          routes.at(i, j) = routes.at(i, k);
-          changed = true;
+          found.push_back({i, j, routes.at(i, k)});
           break;
         }
     }
-  return changed;
+  for (const Found& route : found) routes.at(route.from, route.to) = route.hop;
+  return !found.empty();
 }
 
 } // namespace

@@ -138,8 +138,44 @@ TEST(Transitions, ReversibleAndExitOnlyNodes) {
   model.sequences.push_back(node_sequence(2, 3)); // node 3 is exit-only: dropped (Valve)
   build_transition_table(model);
   EXPECT_EQ(model.transition_nodes, 2);
-  // 2 -> 2 gets "via 1" through the round trip: the literal §12 rule fills the diagonal too.
-  EXPECT_EQ(model.transitions, (std::vector<uint8_t>{0, 2, 1, 1}));
+  // 2 -> 2 stays empty although 2 -> 1 -> 2 exists: Valve never fills a node's route to itself.
+  EXPECT_EQ(model.transitions, (std::vector<uint8_t>{0, 2, 1, 0}));
+}
+
+TEST(Transitions, TwelveNodesWithMultiStepRoutesGiveValvesTable) {
+  // 12 nodes (each has an idle sequence), a ring with shortcuts and two reversible links.
+  compiled::Model model;
+  for (int n = 1; n <= 12; ++n) model.sequences.push_back(node_sequence(n, n));
+  const int links[][3] = {{1, 2, 0},   {2, 3, 0},  {3, 4, 0}, {4, 5, 0}, {5, 6, 0},
+                          {6, 12, 0},  {12, 7, 0}, {7, 8, 1}, {8, 9, 0}, {9, 10, 0},
+                          {10, 11, 0}, {11, 1, 0}, {1, 9, 0}, {3, 10, 1}};
+  for (const auto& link : links)
+    model.sequences.push_back(node_sequence(link[0], link[1], link[2] != 0));
+  build_transition_table(model);
+  ASSERT_EQ(model.transition_nodes, 12);
+  // Worked out from Valve's rules (issue #17 §5) by an independent model of them. What each
+  // rule decides here:
+  //  - 1 -> 10 is 9 (1 -> 9 -> 10, found in pass 1), not 2: 1 -> 3 is found in the same
+  //    pass but only counts from the next one;
+  //  - 6 -> 7 and 1 -> 7 stay empty: their only way is through node 12, the last node,
+  //    which is never an intermediate step;
+  //  - the diagonal stays empty although every node of the ring reaches itself;
+  //  - 8 -> 12 is a seven-step route (8 9 10 3 4 5 6 12), found over several passes.
+  const std::vector<uint8_t> valve = {
+      0,  2,  2,  2,  2,  2,  0, 0, 9,  9,  2,  2,  //
+      3,  0,  3,  3,  3,  3,  0, 0, 3,  3,  3,  3,  //
+      10, 10, 0,  4,  4,  4,  0, 0, 10, 10, 10, 4,  //
+      0,  0,  0,  0,  5,  5,  0, 0, 0,  0,  0,  5,  //
+      0,  0,  0,  0,  0,  6,  0, 0, 0,  0,  0,  6,  //
+      0,  0,  0,  0,  0,  0,  0, 0, 0,  0,  0,  12, //
+      8,  8,  8,  8,  8,  8,  0, 8, 8,  8,  8,  8,  //
+      9,  9,  9,  9,  9,  9,  7, 0, 9,  9,  9,  9,  //
+      10, 10, 10, 10, 10, 10, 0, 0, 0,  10, 10, 10, //
+      11, 11, 3,  3,  3,  3,  0, 0, 11, 0,  11, 3,  //
+      1,  1,  1,  1,  1,  1,  0, 0, 1,  1,  0,  1,  //
+      7,  7,  7,  7,  7,  7,  7, 7, 7,  7,  7,  0,  //
+  };
+  EXPECT_EQ(model.transitions, valve);
 }
 
 TEST(Transitions, NoNodesNoTable) {

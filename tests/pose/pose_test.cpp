@@ -125,3 +125,28 @@ TEST(PoseAgainstSources, OurCompilesPoseLikeStudiomdlPlusPlus) {
                 result.vertices, result.frames, result.max_error);
   }
 }
+
+// Our compile and Valve's own studiomdl's (reference-valve/) of every shared source, posed frame
+// by frame against each other. Valve crops textures and drops unused bones; poses compare by
+// bone name and vertex position, so neither matters here.
+TEST(PoseAgainstSources, OurCompilesPoseLikeValveStudiomdl) {
+  GB_REQUIRE_CORPUS(corpus);
+  const fs::path scratch = gb::test::scratch_dir("pose_vs_valve");
+  gb::DiskFileSource disk;
+  for (const char* qc : kSources) {
+    SCOPED_TRACE(qc);
+    const std::string stem = fs::path(qc).stem().string();
+    gb::Scene scene = gb::read_qc(corpus / qc);
+    if (scene.game.model_name.size() > 63) scene.game.model_name = stem + ".mdl";
+    const fs::path output = scratch / (stem + ".mdl");
+    gb::write_model_files(gb::serialize_model(gb::compile_model(scene, {})), output);
+    gb::test::PoseComparison result =
+        gb::test::compare_models(gb::read_mdl(corpus / "reference-valve" / (stem + ".mdl"), disk),
+                                 gb::read_mdl(output, disk));
+    for (const std::string& problem : result.problems) ADD_FAILURE() << problem;
+    EXPECT_GT(result.vertices, 0u);
+    EXPECT_LE(result.max_error, kTolerance) << "max vertex error " << result.max_error;
+    std::printf("ours vs reference-valve/%s.mdl: %zu vertices x %zu frames, max error %.5f units\n",
+                stem.c_str(), result.vertices, result.frames, result.max_error);
+  }
+}
