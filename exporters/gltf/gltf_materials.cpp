@@ -135,20 +135,20 @@ void write_variants(Document& doc, const Scene& scene) {
 Json variant_mappings(const Scene& scene, int material) {
   const int families = family_count(scene);
   if (families < 2) return nullptr;
-  // Material shown in each family: the slot's replacement in the group that lists it.
+  // Material shown in each family: the slot's replacement in the group that lists it, else the
+  // material itself. Every primitive gets mappings, even one no family replaces: Blender 3.4's
+  // importer reads the last primitive's flag for the whole mesh, so a mesh mixing primitives
+  // with and without mappings fails to import there.
   std::vector<int> shown(size_t(families), material);
-  bool replaced = false;
   for (const TextureGroup& group : scene.game.texture_groups) {
     if (group.families.empty()) continue;
     const auto& slots = group.families[0];
     for (size_t k = 0; k < slots.size(); ++k) {
       if (slots[k] != material) continue;
-      replaced = true;
       for (size_t f = 0; f < group.families.size(); ++f)
         if (k < group.families[f].size()) shown[f] = group.families[f][k];
     }
   }
-  if (!replaced) return nullptr;
   Json mappings = Json::array();
   std::vector<int> done;
   for (int target : shown) {
