@@ -77,7 +77,10 @@ fs::path run_convert(const ConvertRequest& request) {
   LoadOptions load;
   load.metres_per_unit = request.scale;
   load.fps = request.fps;
+  load.up = request.up == "z" ? UpAxis::Z : UpAxis::Y;
   Scene scene = load_scene(request.input, load);
+  // What the reader changed or dropped (vertex colours, morph targets, the up axis...).
+  messages.insert(messages.end(), scene.warnings.begin(), scene.warnings.end());
   if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
     prepare_modern_scene(scene, request, messages);
   if (kind == "glb" || kind == "gltf") {

@@ -15,6 +15,7 @@ struct ConvertRequest {
   bool lossless = false; // SMD floats that read back bit-exact
   // glTF / FBX / OBJ -> Half-Life (see core/to_goldsrc/prepare.h)
   float fps = 30.0f;
+  std::string up = "y"; // glTF files' up axis: y (glTF's rule) or z (Blender, "+Y Up" unticked)
   std::string rebind = "helpers"; // max-weight | min-error | helpers
   float helper_step = 0.25f;
   int max_texture = 512;

@@ -61,6 +61,7 @@ Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) 
   if (ext == ".glb" || ext == ".gltf") {
     GltfReadOptions gltf;
     gltf.fps = options.fps;
+    gltf.up = options.up;
     return in_half_life_units(read_gltf(path, nullptr, gltf), options);
   }
   if (is_assimp_format(ext)) {

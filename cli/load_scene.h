@@ -14,6 +14,7 @@ std::string extension_of(const std::filesystem::path& path);
 struct LoadOptions {
   double metres_per_unit = 0.0254; // glTF/FBX/OBJ metres -> Half-Life units (--scale)
   float fps = 30.0f;               // rate glTF/FBX animations are sampled at (--fps)
+  UpAxis up = UpAxis::Y;           // up axis of glTF files (--up)
 };
 
 // Throws gb::Error for unreadable or malformed input and for unsupported extensions. glTF,

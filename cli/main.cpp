@@ -32,6 +32,10 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
   app->add_flag("--lossless", request.lossless, "SMD numbers that read back bit-exact (QC output)");
   app->add_option("--fps", request.fps, "Rate glTF/FBX animations are sampled at (30)")
       ->check(CLI::Range(1.0f, 1000.0f));
+  app->add_option("--up", request.up,
+                  "Up axis of glTF files: y (glTF's rule, default) or z (Blender export with "
+                  "\"+Y Up\" unticked)")
+      ->check(CLI::IsMember({"y", "z"}));
   app->add_option("--rebind", request.rebind,
                   "One bone per vertex: max-weight, min-error or helpers (default)")
       ->check(CLI::IsMember({"max-weight", "min-error", "helpers"}));

@@ -60,12 +60,16 @@ struct Vertex {
   // Every skin influence the source gave (Source-style SMD links, glTF joints). Empty when the
   // source was rigid; rigid rebinding (core) chooses `bone` from these.
   std::vector<BoneWeight> weights;
+  // Linear RGBA vertex colour (glTF COLOR_0, Assimp colour set 0); meaningful only in a
+  // Triangle with `vertex_colored`. GoldSrc has none: core/textures bakes them into textures.
+  glm::vec4 color{1.0f};
   bool operator==(const Vertex&) const = default;
 };
 
 struct Triangle {
   int material = 0; // index into Scene::materials
   std::array<Vertex, 3> corners;
+  bool vertex_colored = false; // the corners' `color` came from the source
   bool operator==(const Triangle&) const = default;
 };
 

@@ -18,6 +18,7 @@ add_library(goldbridge_core_textures STATIC
   scene_textures.cpp
   srgb.cpp
   texture_checks.cpp
+  vertex_colors.cpp
 )
 target_link_libraries(goldbridge_core_textures PUBLIC goldbridge_core
   PRIVATE PkgConfig::GB_IMAGEQUANT ${GB_GOMP_LIBRARY})

@@ -51,9 +51,20 @@ bool mesh_lacks_uvs(const Mesh& mesh) {
   return true;
 }
 
+// Every triangle vertex-coloured on an untextured material: bake_vertex_colors (run next)
+// points its uvs at its colour's palette block, so a projection would be thrown away.
+static bool gets_palette_uvs(const Scene& scene, const Mesh& mesh) {
+  for (const Triangle& t : mesh.triangles) {
+    const bool textured = t.material >= 0 && size_t(t.material) < scene.materials.size() &&
+                          scene.materials[size_t(t.material)].image >= 0;
+    if (!t.vertex_colored || textured) return false;
+  }
+  return true;
+}
+
 void make_missing_uvs(Scene& scene, std::vector<std::string>* report) {
   for (Mesh& mesh : scene.meshes) {
-    if (!mesh_lacks_uvs(mesh)) continue;
+    if (!mesh_lacks_uvs(mesh) || gets_palette_uvs(scene, mesh)) continue;
     const Bounds b = bounds_of(mesh);
     const glm::vec3 size = b.max - b.min;
     const float extent = std::max({size.x, size.y, size.z, 1e-6f});

@@ -15,7 +15,8 @@ namespace gb {
 // True when every corner of the mesh has the same uv (no usable texture coordinates).
 bool mesh_lacks_uvs(const Mesh& mesh);
 
-// Box-projects the uvs of every mesh that lacks them; one report line per mesh.
+// Box-projects the uvs of every mesh that lacks them; one report line per mesh. A mesh whose
+// triangles are all vertex-coloured on untextured materials is left to bake_vertex_colors.
 void make_missing_uvs(Scene& scene, std::vector<std::string>* report);
 
 } // namespace gb

@@ -1,5 +1,6 @@
 #include "core/to_goldsrc/prepare.h"
 
+#include "core/textures/vertex_colors.h"
 #include "core/to_goldsrc/bone_limit.h"
 #include "core/to_goldsrc/missing_uvs.h"
 #include "core/to_goldsrc/sequences_from_animations.h"
@@ -54,7 +55,8 @@ GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
     report.rebind = rebind_rigidly(scene, rebind);
     report.lines.push_back(rebind_line(report.rebind, rebind.method));
   }
-  make_missing_uvs(scene, &report.lines);
+  make_missing_uvs(scene, &report.lines);   // before the bake: a texture multiplied needs uvs
+  bake_vertex_colors(scene, &report.lines); // GoldSrc has no vertex colours
   name_textures_for_goldsrc(scene);
   make_textures_indexed(scene, options.textures, &report.lines);
   build_body_parts(scene, options.submodels, options.source, &report.lines);

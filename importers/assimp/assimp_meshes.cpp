@@ -4,6 +4,7 @@
 #include "importers/assimp/assimp_internal.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gb::assimp_in {
 namespace {
@@ -52,6 +53,12 @@ glm::dvec3 vec_of(const aiVector3D& v) {
   return {double(v.x), double(v.y), double(v.z)};
 }
 
+// FBX and OBJ colours are the 0..1 values the artist picked (sRGB); the scene holds linear ones.
+float linear_of_display(float value) {
+  value = std::clamp(value, 0.0f, 1.0f);
+  return value <= 0.04045f ? value / 12.92f : std::pow((value + 0.055f) / 1.055f, 2.4f);
+}
+
 // The vertex without its influences; normal zero when the file has none (or a degenerate one).
 Vertex make_vertex(const aiMesh& mesh, unsigned v, unsigned uv_set, const Placement& place,
                    const Frame& frame) {
@@ -66,6 +73,9 @@ Vertex make_vertex(const aiMesh& mesh, unsigned v, unsigned uv_set, const Placem
   }
   if (mesh.mTextureCoords[uv_set])
     vertex.uv = {mesh.mTextureCoords[uv_set][v].x, mesh.mTextureCoords[uv_set][v].y};
+  if (const aiColor4D* colors = mesh.mColors[0])
+    vertex.color = {linear_of_display(colors[v].r), linear_of_display(colors[v].g),
+                    linear_of_display(colors[v].b), std::clamp(colors[v].a, 0.0f, 1.0f)};
   vertex.bone = place.rigid_bone;
   return vertex;
 }
@@ -76,8 +86,8 @@ void add_mesh(Context& ctx, const aiMesh& mesh, const Placement& place, const Fr
   const std::string where = "mesh '" + std::string(mesh.mName.C_Str()) + "'";
   if (mesh.mNumAnimMeshes > 0)
     ctx.warn_once("blend shapes", where + ": blend shapes dropped (Half-Life models have none)");
-  if (mesh.mColors[0])
-    ctx.warn_once("colours", "vertex colours dropped (Half-Life models have none)");
+  if (mesh.mColors[1])
+    ctx.warn_once("colours", "vertex colour sets after the first dropped (the first is baked)");
   unsigned uv_set = materials.uv_channel[mesh.mMaterialIndex];
   if (uv_set >= AI_MAX_NUMBER_OF_TEXTURECOORDS || !mesh.mTextureCoords[uv_set]) uv_set = 0;
   int unweighted = 0;
@@ -88,6 +98,7 @@ void add_mesh(Context& ctx, const aiMesh& mesh, const Placement& place, const Fr
     if (place.turn_winding) std::swap(t[1], t[2]);
     Triangle triangle;
     triangle.material = materials.scene_material[mesh.mMaterialIndex];
+    triangle.vertex_colored = mesh.mColors[0] != nullptr;
     for (size_t c = 0; c < 3; ++c) {
       Vertex& vertex = triangle.corners[c];
       vertex = make_vertex(mesh, t[c], uv_set, place, frame);

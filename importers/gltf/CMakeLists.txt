@@ -9,9 +9,11 @@ add_library(goldbridge_import_gltf STATIC
   gltf_load.cpp
   gltf_materials.cpp
   gltf_meshes.cpp
+  gltf_morph_colors.cpp
   gltf_nodes.cpp
   gltf_reader.cpp
   gltf_skeleton.cpp
+  gltf_up_axis.cpp
 )
 target_link_libraries(goldbridge_import_gltf PUBLIC goldbridge_core
   PRIVATE goldbridge_import_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

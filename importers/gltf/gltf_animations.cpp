@@ -32,10 +32,7 @@ bool read_channel(Context& ctx, const tinygltf::Animation& a, size_t c, const st
                   Channel& out) {
   const tinygltf::AnimationChannel& channel = a.channels[c];
   const std::string& path = channel.target_path;
-  if (path == "weights") {
-    ctx.warn_once("morph", "morph targets dropped (Half-Life models have none)");
-    return false;
-  }
+  if (path == "weights") return false; // read_animations says so, once per animation
   if (path != "translation" && path != "rotation" && path != "scale") {
     ctx.warn(where + ": channel path '" + path + "' ignored");
     return false;
@@ -173,8 +170,19 @@ std::vector<int> read_animations(Context& ctx, const NodeTree& tree, const Skele
       const std::string where = "animation " + std::to_string(a) + " channel " + std::to_string(c);
       if (read_channel(ctx, source, c, where, channel)) channels.push_back(std::move(channel));
     }
+    const std::string label = "animation " + std::to_string(a) + " (" + source.name + ")";
+    const auto weights = std::count_if(source.channels.begin(), source.channels.end(),
+                                       [](const auto& c) { return c.target_path == "weights"; });
+    if (weights > 0 && size_t(weights) == source.channels.size()) {
+      ctx.warn(label + " drives only morph weights; dropped (Half-Life models have no morph "
+                       "targets; the meshes keep their default weights)");
+      continue;
+    }
+    if (weights > 0)
+      ctx.warn(label + ": " + std::to_string(weights) +
+               " morph weight channels dropped (the meshes keep their default weights)");
     if (channels.empty() || scene.bones.empty()) {
-      ctx.warn("animation " + std::to_string(a) + " (" + source.name + ") moves no bone; skipped");
+      ctx.warn(label + " moves no bone; skipped");
       continue;
     }
     if (fps[a] > 1000.0f || !(fps[a] > 0.0f))

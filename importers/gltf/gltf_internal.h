@@ -102,6 +102,23 @@ int default_material(Scene& scene, MaterialTable& table);
 void read_meshes(Context& ctx, const NodeTree& tree, const Skeleton& skeleton,
                  MaterialTable& materials, Scene& scene, std::vector<int>& mesh_of_node);
 
+// ---- gltf_morph_colors.cpp ----
+std::vector<glm::vec3> vec3s(const AccessorData& data);
+// The morph weights a mesh node shows (node weights, else the mesh's), one line saying what
+// happens to its targets; empty when the mesh has none.
+std::vector<double> morph_weights(Context& ctx, const tinygltf::Node& node, size_t mesh);
+// Adds the weighted POSITION and NORMAL deltas of `p`'s targets (base shape in mesh space).
+void apply_morph_targets(const Context& ctx, const tinygltf::Primitive& p, const std::string& where,
+                         const std::vector<double>& weights, std::vector<glm::vec3>& positions,
+                         std::vector<glm::vec3>& normals);
+// COLOR_0 as linear RGBA (alpha 1 for VEC3), empty when absent.
+std::vector<glm::vec4> read_colors(const Context& ctx, const tinygltf::Primitive& p,
+                                   const std::string& where, size_t count);
+
+// One warning suggesting --up z for a Blender export whose content is tallest along Z (what
+// "+Y Up" unticked gives); the axes are left as glTF says.
+void suggest_z_up(Context& ctx, const Scene& scene);
+
 // ---- gltf_animations.cpp ----
 // One scene animation per glTF animation that moves a bone; fps[a] = rate to sample
 // animation a at. Returns the scene animation of each glTF animation (-1 = skipped).

@@ -4,6 +4,7 @@
 #include "importers/gltf/gltf_internal.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace gb::gltf_in {
@@ -20,6 +21,7 @@ struct Placement {
 struct Attributes {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
+  std::vector<glm::vec4> colors; // COLOR_0, linear RGBA; empty when absent
   std::vector<std::vector<BoneWeight>> weights;
 };
 
@@ -80,21 +82,19 @@ glm::vec2 uv_of(const glm::vec2& gltf, const TextureUse& use) {
 }
 
 Attributes read_attributes(Context& ctx, const tinygltf::Primitive& p, const std::string& where,
-                           const Placement& place, const TextureUse& use) {
+                           const Placement& place, const TextureUse& use,
+                           const std::vector<double>& morph_weights) {
   Attributes out;
-  const AccessorData pos = attribute(ctx, p, "POSITION", where, 3, size_t(-1));
-  const size_t count = pos.count;
+  std::vector<glm::vec3> positions = vec3s(attribute(ctx, p, "POSITION", where, 3, size_t(-1)));
+  const size_t count = positions.size();
+  std::vector<glm::vec3> normals;
+  if (p.attributes.count("NORMAL")) normals = vec3s(attribute(ctx, p, "NORMAL", where, 3, count));
+  apply_morph_targets(ctx, p, where, morph_weights, positions, normals);
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(place.world)));
-  for (size_t v = 0; v < count; ++v) {
-    const glm::vec3 local(float(pos.at(v, 0)), float(pos.at(v, 1)), float(pos.at(v, 2)));
+  for (const glm::vec3& local : positions)
     out.positions.push_back(glm::vec3(place.world * glm::vec4(local, 1.0f)));
-  }
-  if (p.attributes.count("NORMAL")) {
-    const AccessorData n = attribute(ctx, p, "NORMAL", where, 3, count);
-    for (size_t v = 0; v < count; ++v)
-      out.normals.push_back(normal_matrix *
-                            glm::vec3(float(n.at(v, 0)), float(n.at(v, 1)), float(n.at(v, 2))));
-  }
+  for (const glm::vec3& normal : normals) out.normals.push_back(normal_matrix * normal);
+  out.colors = read_colors(ctx, p, where, count);
   const std::string uv_name = "TEXCOORD_" + std::to_string(use.texcoord);
   if (p.attributes.count(uv_name)) {
     const AccessorData uv = attribute(ctx, p, uv_name, where, 2, count);
@@ -150,6 +150,7 @@ Vertex make_vertex(const Attributes& a, uint32_t v, const Placement& place, cons
   const float length = glm::length(vertex.normal);
   vertex.normal = length > 1e-12f ? vertex.normal / length : flat;
   if (!a.uvs.empty()) vertex.uv = a.uvs[v];
+  if (!a.colors.empty()) vertex.color = a.colors[v];
   if (place.skinned && !a.weights[v].empty()) {
     vertex.weights = a.weights[v];
     vertex.bone = vertex.weights[0].bone;
@@ -161,15 +162,14 @@ Vertex make_vertex(const Attributes& a, uint32_t v, const Placement& place, cons
 }
 
 void warn_dropped(Context& ctx, const tinygltf::Primitive& p) {
-  if (!p.targets.empty())
-    ctx.warn_once("morph", "morph targets dropped (Half-Life models have none)");
   for (const auto& [name, accessor] : p.attributes)
-    if (name.rfind("COLOR_", 0) == 0)
-      ctx.warn_once("colour", "vertex colours dropped (Half-Life models have none)");
+    if (name.rfind("COLOR_", 0) == 0 && name != "COLOR_0")
+      ctx.warn_once("colour", name + " and further vertex colour sets dropped (COLOR_0 is baked)");
 }
 
 void add_primitive(Context& ctx, size_t mesh, size_t index, const Placement& place,
-                   MaterialTable& materials, Scene& scene, Mesh& out) {
+                   const std::vector<double>& weights, MaterialTable& materials, Scene& scene,
+                   Mesh& out) {
   const tinygltf::Primitive& p = ctx.model.meshes[mesh].primitives[index];
   const std::string where = primitive_name(mesh, index);
   if (p.mode < TINYGLTF_MODE_TRIANGLES && p.mode >= 0) {
@@ -188,7 +188,7 @@ void add_primitive(Context& ctx, size_t mesh, size_t index, const Placement& pla
   warn_dropped(ctx, p);
   const int material = p.material >= 0 ? p.material : default_material(scene, materials);
   const TextureUse use = p.material >= 0 ? materials.uses[size_t(p.material)] : TextureUse{};
-  const Attributes a = read_attributes(ctx, p, where, place, use);
+  const Attributes a = read_attributes(ctx, p, where, place, use, weights);
   const bool mirrored = !place.skinned && glm::determinant(glm::mat3(place.world)) < 0.0f;
   for (auto t : triangles_of(p.mode, primitive_indices(ctx, p, where, a.positions.size()))) {
     if (mirrored) std::swap(t[1], t[2]); // a mirroring transform turns the winding
@@ -197,6 +197,7 @@ void add_primitive(Context& ctx, size_t mesh, size_t index, const Placement& pla
     const glm::vec3 flat = glm::length(e) > 0.0f ? glm::normalize(e) : glm::vec3(0, 1, 0);
     Triangle triangle;
     triangle.material = material;
+    triangle.vertex_colored = !a.colors.empty();
     for (int c = 0; c < 3; ++c)
       triangle.corners[size_t(c)] = make_vertex(a, t[size_t(c)], place, flat);
     out.triangles.push_back(std::move(triangle));
@@ -257,8 +258,9 @@ void read_meshes(Context& ctx, const NodeTree& tree, const Skeleton& skeleton,
     } else {
       for (const Bone& bone : scene.bones) mesh.bind_pose.push_back(bone.rest);
     }
+    const std::vector<double> weights = morph_weights(ctx, node, size_t(node.mesh));
     for (size_t p = 0; p < source.primitives.size(); ++p)
-      add_primitive(ctx, size_t(node.mesh), p, place, materials, scene, mesh);
+      add_primitive(ctx, size_t(node.mesh), p, place, weights, materials, scene, mesh);
     mesh_of_node[size_t(n)] = int(scene.meshes.size());
     scene.meshes.push_back(std::move(mesh));
   }

@@ -9,13 +9,14 @@ namespace gltf_in {
 Scene scene_of_document(Context& ctx, std::vector<std::string>* warnings,
                         const GltfReadOptions& options) {
   Scene scene;
-  scene.coordinates = CoordinateSystem{UpAxis::Y, 1.0};
+  scene.coordinates = CoordinateSystem{options.up, 1.0};
   const NodeTree tree = build_tree(ctx);
   const Skeleton skeleton = choose_bones(ctx, tree);
   scene.bones = make_bones(ctx, tree, skeleton);
   MaterialTable materials = read_materials(ctx, scene);
   std::vector<int> mesh_of_node;
   read_meshes(ctx, tree, skeleton, materials, scene, mesh_of_node);
+  if (options.up == UpAxis::Y) suggest_z_up(ctx, scene);
   const std::vector<int> animation_of_gltf =
       read_animations(ctx, tree, skeleton, animation_rates(ctx, options.fps), scene);
   restore_game_data(ctx, mesh_of_node, animation_of_gltf, scene);

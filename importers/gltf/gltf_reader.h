@@ -23,7 +23,10 @@
 //    with slerp, STEP, CUBICSPLINE), every bone's local pose per frame.
 //  - extras.goldbridge written by our glTF writer: GameData restored (and its values
 //    converted into this frame), animations named and timed as they were exported.
-// Dropped with one warning each: morph targets, vertex colours. Required extensions that
+//  - COLOR_0 per corner (Vertex::color, Triangle::vertex_colored), for core/textures to bake;
+//  - morph targets applied at their default weights (node weights, else the mesh's) and
+//    dropped, one warning per mesh; animations driving only weights dropped, one warning each.
+// Required extensions that
 // cannot be served (Draco, BasisU, meshopt, WebP, ...) and every malformed offset, count or
 // stride throw gb::Error naming the file and the object.
 #pragma once
@@ -40,6 +43,10 @@ namespace gb {
 
 struct GltfReadOptions {
   float fps = 30.0f; // sampling rate of animations without goldbridge extras
+  // glTF says Y is up. Z reads a file exported by Blender with "+Y Up" unticked (Blender's own
+  // axes: Z up, a character facing -Y) as it was meant. With Y, a Blender-made file whose
+  // content is tallest along Z gets one warning suggesting Z; the reader never guesses.
+  UpAxis up = UpAxis::Y;
 };
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,

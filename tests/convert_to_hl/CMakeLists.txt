@@ -3,7 +3,7 @@
 # source's own skinning.
 gb_add_test(NAME test_convert_to_hl
   SOURCES convert_support.cpp convert_fixtures_test.cpp convert_corpus_test.cpp
-    convert_cli_test.cpp
+    convert_cli_test.cpp vertex_colour_test.cpp morph_up_axis_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/pose/model_vs_model.cpp
     ${PROJECT_SOURCE_DIR}/tests/pose/source_pose.cpp
   LIBS goldbridge_cli_commands goldbridge_test_assimp_check)

@@ -128,7 +128,8 @@ TEST(GltfImportCorpus, QuadSkinKeepsTenWeights) {
       EXPECT_EQ(v.bone, v.weights.at(0).bone); // the heaviest
     }
   EXPECT_EQ(most, 10u);
-  EXPECT_TRUE(mentions(warnings, "vertex colours dropped"));
+  // COLOR_0 is kept for core/textures to bake (issue #17).
+  for (const Triangle& t : scene.meshes.at(0).triangles) EXPECT_TRUE(t.vertex_colored);
 }
 
 TEST(GltfImportCorpus, BoxAnimatedNodesBecomeBones) {
