@@ -2,6 +2,8 @@
 
 #include "core/textures/srgb.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -139,6 +141,21 @@ bool uvs_in_unit_square(const std::vector<Triangle*>& triangles) {
   return true;
 }
 
+// Texels the triangles' uv boxes hold. Triangles that do not overlap hold the texture about
+// once (boxes of slanted ones about twice); far more means overlap, and rasterising it all
+// could take a hostile file's triangle count times its texture size.
+bool uv_boxes_fit(const std::vector<Triangle*>& triangles, int width, int height) {
+  const double texels = double(width) * double(height), budget = 8.0 * texels + 4e6;
+  double total = 0.0;
+  for (const Triangle* t : triangles) {
+    glm::vec2 low(1.0f), high(0.0f);
+    for (const Vertex& v : t->corners) low = glm::min(low, v.uv), high = glm::max(high, v.uv);
+    total += (double(high.x - low.x) * width + 2.0) * (double(high.y - low.y) * height + 2.0);
+    if (total > budget) return false;
+  }
+  return true;
+}
+
 std::string bake_into_texture(Scene& scene, int material, const std::vector<Triangle*>& triangles) {
   const Image& source = scene.images[size_t(scene.materials[size_t(material)].image)];
   const std::string name = scene.materials[size_t(material)].name;
@@ -147,6 +164,10 @@ std::string bake_into_texture(Scene& scene, int material, const std::vector<Tria
   if (!uvs_in_unit_square(triangles))
     return "vertex colours not baked: texture coordinates leave [0, 1] (the texture tiles), so "
            "one texel serves several triangles; texture '" +
+           source.name + "' kept as it is";
+  if (!uv_boxes_fit(triangles, source.width, source.height))
+    return "vertex colours not baked: the triangles' texture coordinates cover the texture many "
+           "times over (overlapping texture coordinates); texture '" +
            source.name + "' kept as it is";
   // The colour each texel gets, and how many texels two triangles disagree on (a texel on
   // the edge two differently coloured faces share is no overlap: it takes the first).

@@ -115,8 +115,8 @@ void apply_morph_targets(const Context& ctx, const tinygltf::Primitive& p, const
 std::vector<glm::vec4> read_colors(const Context& ctx, const tinygltf::Primitive& p,
                                    const std::string& where, size_t count);
 
-// One warning suggesting --up z for a Blender export whose content is tallest along Z (what
-// "+Y Up" unticked gives); the axes are left as glTF says.
+// One warning suggesting --up z for a Blender export whose content is tallest along Z and
+// stands on Z = 0, not Y = 0 (what "+Y Up" unticked gives); the axes are left as glTF says.
 void suggest_z_up(Context& ctx, const Scene& scene);
 
 // ---- gltf_animations.cpp ----

@@ -4,6 +4,7 @@
 #include "importers/gltf/gltf_internal.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace gb::gltf_in {
@@ -18,8 +19,12 @@ void suggest_z_up(Context& ctx, const Scene& scene) {
         high = glm::max(high, corner.position);
       }
   if (!(low.x <= high.x)) return; // no vertex
+  // Tallest along Z, and standing on Z = 0 rather than on Y = 0 as a Y-up model does (a
+  // turret with a long gun along Z is tallest along Z too, but stands on Y = 0).
   const glm::vec3 extent = high - low;
-  if (extent.z > extent.y && extent.z > extent.x)
+  const float ground = 0.01f * extent.z;
+  const bool stands_on_z = std::abs(low.z) <= ground, stands_on_y = std::abs(low.y) <= ground;
+  if (extent.z > extent.y && extent.z > extent.x && stands_on_z && !stands_on_y)
     ctx.warn("written by Blender and tallest along Z: if it was exported with \"+Y Up\" "
              "unticked it lies on its back; convert with --up z to read Z as up");
 }

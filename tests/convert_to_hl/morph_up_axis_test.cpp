@@ -106,3 +106,18 @@ TEST(UpAxis, ConvertSuggestsAndHonoursTheOption) {
 
 } // namespace
 } // namespace gb::test
+
+namespace gb::test {
+namespace {
+
+TEST(UpAxis, YUpBlenderFixturesGetNoSuggestion) {
+  // The turret is longer along Z (its gun) than tall, but stands on Y = 0 as a Y-up model.
+  for (const char* name : {"character.glb", "prop.glb", "turret.glb", "morph_box.glb"}) {
+    std::vector<std::string> warnings;
+    read_gltf(fixture(name), &warnings);
+    EXPECT_EQ(lines_with(warnings, "--up z"), 0u) << name;
+  }
+}
+
+} // namespace
+} // namespace gb::test

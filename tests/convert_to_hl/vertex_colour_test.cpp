@@ -181,3 +181,25 @@ TEST(VertexColours, OverlappingUvsKeepTheTextureWithAWarning) {
 
 } // namespace
 } // namespace gb::test
+
+namespace gb::test {
+namespace {
+
+TEST(VertexColours, ManyTrianglesOverOneTextureAreRefusedWithoutRasterisingThem) {
+  // A hostile file's worth: 200000 triangles each spanning the whole 2048x2048 texture would
+  // be 10^12 texel visits; the uv boxes are summed first and the bake is refused.
+  Scene scene = textured_quad(false);
+  Image& big = scene.images[0];
+  big.width = big.height = 2048;
+  big.pixels.assign(size_t(2048) * 2048 * 4, 255);
+  const Triangle first = scene.meshes[0].triangles[0];
+  scene.meshes[0].triangles.assign(200000, first);
+  std::vector<std::string> report;
+  bake_vertex_colors(scene, &report);
+  ASSERT_EQ(report.size(), 1u);
+  EXPECT_NE(report[0].find("cover the texture many times over"), std::string::npos) << report[0];
+  EXPECT_EQ(scene.materials[0].image, 0);
+}
+
+} // namespace
+} // namespace gb::test
