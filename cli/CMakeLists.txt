@@ -9,6 +9,7 @@ add_library(goldbridge_cli_commands STATIC
   batch_progress.cpp
   batch_report.cpp
   batch_run.cpp
+  batch_walk.cpp
   compile_command.cpp
   convert_command.cpp
   info.cpp

@@ -4,6 +4,7 @@
 #include "cli/batch_progress.h"
 #include "cli/batch_report.h"
 #include "cli/batch_run.h"
+#include "cli/batch_walk.h"
 #include "core/error.h"
 #include "core/files.h"
 
@@ -40,8 +41,15 @@ int run_batch(const BatchRequest& request) {
   const auto start = std::chrono::steady_clock::now();
   if (!fs::is_directory(request.in_dir))
     fail_in_file(request.in_dir.string(), "not a folder (batch reads a folder tree)");
-  std::vector<BatchItem> items =
-      plan_batch(request.in_dir, list_tree(request.in_dir, request.out_dir), request.to);
+  if (const std::string problem = folder_relation_problem(request.in_dir, request.out_dir);
+      !problem.empty())
+    fail_in_file(request.in_dir.string(), problem);
+  const TreeListing listing = list_tree(request.in_dir, request.out_dir);
+  std::vector<std::string> notes = remove_stale_temporaries(request.out_dir);
+  notes.insert(notes.begin(), listing.notes.begin(), listing.notes.end());
+  if (!request.quiet)
+    for (const std::string& note : notes) std::fprintf(stderr, "batch: %s\n", note.c_str());
+  std::vector<BatchItem> items = plan_batch(request.in_dir, listing.files, request.to);
 
   size_t pending = 0;
   for (const BatchItem& item : items) pending += item.status == BatchStatus::pending;

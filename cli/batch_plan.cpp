@@ -17,12 +17,6 @@ namespace {
 
 const std::set<std::string> kInputKinds = {".glb", ".gltf", ".obj", ".fbx", ".qc", ".mdl", ".smd"};
 
-bool inside(const fs::path& path, const fs::path& folder) {
-  auto [end, unused] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
-  (void)unused;
-  return !folder.empty() && end == folder.end();
-}
-
 // in/a/b/x.qc -> a/b/x.mdl; for QC output a folder per model, a/b/x/x.qc, because every
 // project brings SMDs and BMPs whose names would collide with their neighbours'.
 std::string output_of(const std::string& input, const std::string& target) {
@@ -42,35 +36,6 @@ std::string same_kind_reason(const std::string& ext, const std::string& target) 
 }
 
 } // namespace
-
-std::vector<TreeFile> list_tree(const fs::path& root, const fs::path& exclude) {
-  std::vector<TreeFile> files;
-  std::error_code ec;
-  const fs::path skip = exclude.empty() ? fs::path() : fs::weakly_canonical(exclude, ec);
-  auto options = fs::directory_options::follow_directory_symlink |
-                 fs::directory_options::skip_permission_denied;
-  for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
-       it.increment(ec)) {
-    std::error_code entry_ec;
-    if (it->is_directory(entry_ec)) {
-      if (!skip.empty() && fs::weakly_canonical(it->path(), entry_ec) == skip)
-        it.disable_recursion_pending();
-      continue;
-    }
-    if (!it->is_regular_file(entry_ec)) continue;
-    if (!skip.empty() && inside(fs::weakly_canonical(it->path(), entry_ec), skip)) continue;
-    TreeFile file;
-    // Lexically: fs::relative would resolve the symlinks the walk follows and lead outside.
-    file.path = it->path().lexically_relative(root).generic_string();
-    file.mtime = fs::last_write_time(it->path(), entry_ec);
-    files.push_back(std::move(file));
-  }
-  // A walk that stopped early (unreadable folder, symlink loop) would silently drop inputs.
-  if (ec) fail_in_file(root.string(), "cannot walk the folder: " + ec.message());
-  std::sort(files.begin(), files.end(),
-            [](const TreeFile& a, const TreeFile& b) { return a.path < b.path; });
-  return files;
-}
 
 std::vector<BatchItem> plan_batch(const fs::path& in_dir, const std::vector<TreeFile>& files,
                                   const std::string& target) {

@@ -20,14 +20,11 @@ struct BatchItem {
   double seconds = 0.0;
 };
 
-// Every regular file below `root` (symlinks followed), relative and sorted; `exclude` (the
-// output folder when it lies inside the input folder) is not entered.
+// A regular file below IN_DIR (cli/batch_walk.h lists them).
 struct TreeFile {
   std::string path;
   std::filesystem::file_time_type mtime{};
 };
-std::vector<TreeFile> list_tree(const std::filesystem::path& root,
-                                const std::filesystem::path& exclude);
 
 // The batch's items, sorted by input: inputs that need a conversion are `pending` with their
 // output set; the rest (same kind as the target, outputs taken by an earlier input) are

@@ -1,7 +1,9 @@
 #include "cli/batch_run.h"
 
+#include "cli/batch_walk.h"
 #include "cli/convert_command.h"
 #include "core/error.h"
+#include "core/temp_files.h"
 
 #include <atomic>
 #include <chrono>
@@ -18,8 +20,16 @@ namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
 
-extern "C" void request_stop(int) {
-  g_stop = 1;
+// The first signal stops the batch after the files in flight; a second one ends it at once,
+// removing the temporary files of those files (core/temp_files.h).
+extern "C" void request_stop(int signal_number) {
+  if (!g_stop) {
+    g_stop = 1;
+    return;
+  }
+  undo_writes_in_flight();
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
 }
 
 // Installs the handlers for the run and puts the previous ones back afterwards, so that a
@@ -33,10 +43,12 @@ public:
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
+    sigaction(SIGHUP, &action, &old_hup_);
   }
   ~StopOnSignal() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGHUP, &old_hup_, nullptr);
   }
   StopOnSignal(const StopOnSignal&) = delete;
   StopOnSignal& operator=(const StopOnSignal&) = delete;
@@ -44,11 +56,14 @@ public:
 private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_hup_ {};
 };
 
-// As make does: the output is up to date when it is not older than its newest source.
+// As make does: the output is up to date when it is not older than its newest source. A link
+// is never trusted: its target is someone else's file, which the conversion replaces.
 bool up_to_date(const fs::path& output, fs::file_time_type newest_source) {
   std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(output, ec))) return false;
   const fs::file_time_type time = fs::last_write_time(output, ec);
   return !ec && time >= newest_source;
 }
@@ -64,6 +79,8 @@ void convert_item(BatchItem& item, const BatchRunOptions& options) {
   if (relative.is_absolute() || relative.empty() || *relative.begin() == "..")
     fail_in_file(item.input, "output path " + item.output + " leaves the output folder");
   const fs::path output = options.out_dir / relative;
+  if (const std::string problem = link_on_output_path(options.out_dir, relative); !problem.empty())
+    fail_in_file(item.input, problem);
   if (!options.force && up_to_date(output, item.newest_source)) {
     item.status = BatchStatus::up_to_date;
     return;

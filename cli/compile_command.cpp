@@ -19,7 +19,17 @@ static fs::path default_output(const Scene& scene, const fs::path& qc) {
   return file;
 }
 
+std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& output) {
+  std::vector<fs::path> paths{output};
+  const fs::path stem = output.parent_path() / output.stem();
+  if (!files.textures.empty()) paths.push_back(stem.string() + "T.mdl");
+  for (size_t g = 1; g <= files.groups.size(); ++g)
+    paths.push_back(stem.string() + (g < 10 ? "0" : "") + std::to_string(g) + ".mdl");
+  return paths;
+}
+
 fs::path run_compile(const CompileRequest& request) {
+  FilesReadLog read; // the QC, its includes, SMDs and BMPs: never written over
   Scene scene = read_qc(request.qc);
   CompileOptions options = request.options;
   options.source_name = request.qc.string();
@@ -27,6 +37,8 @@ fs::path run_compile(const CompileRequest& request) {
   compiled::Model model = compile_model(scene, options, &messages);
   MdlFiles files = serialize_model(model);
   fs::path output = request.output ? *request.output : default_output(scene, request.qc);
+  for (const fs::path& written : model_file_paths(files, output))
+    refuse_output_over_input(written, read.files(), request.qc.string());
   write_model_files(files, output);
   if (!request.quiet) {
     for (const std::string& warning : scene.warnings)

@@ -1,7 +1,9 @@
 #include "cli/convert_command.h"
 
+#include "cli/compile_command.h"
 #include "cli/load_scene.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/linear_movement.h"
 #include "core/to_goldsrc/prepare.h"
 #include "exporters/gltf/gltf_writer.h"
@@ -77,9 +79,14 @@ fs::path run_convert(const ConvertRequest& request) {
   LoadOptions load;
   load.metres_per_unit = request.scale;
   load.fps = request.fps;
+  load.allow_outside_files = request.allow_outside_files;
+  FilesReadLog read; // the input, companions, textures, the fragment: never written over
   Scene scene = load_scene(request.input, load);
+  // What the readers could not use (a missing texture become a plain base colour, ...).
+  for (const std::string& warning : scene.warnings) messages.push_back("warning: " + warning);
   if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
     prepare_modern_scene(scene, request, messages);
+  refuse_output_over_input(output, read.files(), request.input.string());
   if (kind == "glb" || kind == "gltf") {
     GltfWriteOptions options;
     options.scale = request.scale;
@@ -90,10 +97,14 @@ fs::path run_convert(const ConvertRequest& request) {
     CompileOptions options;
     options.source_name = request.input.string();
     if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
-    write_model_files(serialize_model(compile_model(scene, options)), output);
+    const MdlFiles files = serialize_model(compile_model(scene, options));
+    for (const fs::path& written : model_file_paths(files, output))
+      refuse_output_over_input(written, read.files(), request.input.string());
+    write_model_files(files, output);
   }
   if (!request.messages)
-    for (const std::string& line : local_messages) std::printf("%s\n", line.c_str());
+    for (const std::string& line : local_messages)
+      std::fprintf(line.rfind("warning: ", 0) == 0 ? stderr : stdout, "%s\n", line.c_str());
   return output;
 }
 

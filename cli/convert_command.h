@@ -22,13 +22,16 @@ struct ConvertRequest {
   // QC commands applied to the converted model ($sequence options, events, attachments...);
   // empty = <input stem>.qci beside the input when it exists.
   std::filesystem::path qc_fragment;
+  // glTF/OBJ/FBX images, buffers, .mtl files outside the input's folder tree are read too.
+  bool allow_outside_files = false;
   std::vector<std::string>* messages = nullptr; // what was changed; nullptr = printed
 };
 
 // The output kind is `to`, else the extension of `output`: .glb / .gltf (glTF 2.0), .qc (a QC
 // project: QC + SMDs + BMPs beside it), .mdl (compiled model). With `to` set and an output
 // without that extension, `output` is a folder and the file is <input stem>.<kind> in it.
-// Returns the main file written. Throws gb::Error.
+// Returns the main file written. Throws gb::Error, also when an output would be a file the
+// conversion read (the input, a companion, a texture, the QC fragment).
 std::filesystem::path run_convert(const ConvertRequest& request);
 
 // MODEL.mdl -> OUTDIR/<model>.qc with its reference and animation SMDs and 8-bit BMPs, laid out

@@ -12,8 +12,9 @@ namespace gb::cli {
 std::string extension_of(const std::filesystem::path& path);
 
 struct LoadOptions {
-  double metres_per_unit = 0.0254; // glTF/FBX/OBJ metres -> Half-Life units (--scale)
-  float fps = 30.0f;               // rate glTF/FBX animations are sampled at (--fps)
+  double metres_per_unit = 0.0254;  // glTF/FBX/OBJ metres -> Half-Life units (--scale)
+  float fps = 30.0f;                // rate glTF/FBX animations are sampled at (--fps)
+  bool allow_outside_files = false; // glTF/OBJ/FBX references outside the input's folder
 };
 
 // Throws gb::Error for unreadable or malformed input and for unsupported extensions. glTF,

@@ -7,8 +7,11 @@
 #include "cli/info.h"
 #include "cli/load_scene.h"
 #include "core/error.h"
+#include "core/files.h"
+#include "core/temp_files.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 
@@ -42,6 +45,15 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
       ->check(CLI::Range(8, 4096));
   app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
       ->check(CLI::Range(1, 127));
+  app->add_flag("--allow-outside-files", request.allow_outside_files,
+                "Read glTF/OBJ/FBX images, buffers and .mtl files outside the input's folder");
+}
+
+// Every command that reads files: the size above which a file is refused unread.
+void add_input_size_option(CLI::App* app, uint64_t& bytes) {
+  app->add_option("--max-input-size", bytes,
+                  "Largest file read, in bytes (default 1073741824: 1 GiB)")
+      ->check(CLI::PositiveNumber);
 }
 
 } // namespace
@@ -49,12 +61,16 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
 int main(int argc, char** argv) {
   CLI::App app{"goldbridge: bridge glTF/OBJ/FBX and the Half-Life (GoldSrc) model pipeline"};
   app.require_subcommand(1);
+  // A signal that ends the command removes its temporary files (core/temp_files.h).
+  gb::install_temp_file_cleanup();
+  uint64_t max_input_size = gb::kDefaultMaxInputSize;
 
   std::string info_input;
   bool info_json = false;
   CLI::App* info = app.add_subcommand("info", "Show what a model, SMD, QC or texture holds");
   info->add_option("file", info_input, "Input file (.qc .smd .bmp .mdl)")->required();
   info->add_flag("--json", info_json, "Print JSON instead of text");
+  add_input_size_option(info, max_input_size);
 
   gb::cli::CompileRequest compile_request;
   std::string compile_output;
@@ -75,6 +91,7 @@ int main(int argc, char** argv) {
   compile->add_option("-t,--texture", replacements,
                       "Replace textures: NEW (all) or NEW=OLD (studiomdl -t)");
   compile->add_flag("-q,--quiet", compile_request.quiet, "Print nothing but errors");
+  add_input_size_option(compile, max_input_size);
 
   gb::cli::ConvertRequest convert_request;
   CLI::App* convert = app.add_subcommand(
@@ -87,6 +104,7 @@ int main(int argc, char** argv) {
   add_conversion_options(convert, convert_request);
   convert->add_option("--qc-fragment", convert_request.qc_fragment,
                       "QC commands for the converted model (default: <input>.qci beside it)");
+  add_input_size_option(convert, max_input_size);
 
   std::string decompile_input, decompile_dir;
   bool decompile_lossless = false;
@@ -96,6 +114,7 @@ int main(int argc, char** argv) {
       ->required();
   decompile->add_option("outdir", decompile_dir, "Folder for the sources")->required();
   decompile->add_flag("--lossless", decompile_lossless, "SMD numbers that read back bit-exact");
+  add_input_size_option(decompile, max_input_size);
 
   gb::cli::BatchRequest batch_request;
   CLI::App* batch = app.add_subcommand(
@@ -112,6 +131,7 @@ int main(int argc, char** argv) {
   batch->add_flag("-q,--quiet", batch_request.quiet, "No progress or summary; failures only");
   batch->add_flag("--force", batch_request.force, "Redo outputs that are up to date");
   batch->add_option("--report", batch_request.report, "Write a JSON report of every file");
+  add_input_size_option(batch, max_input_size);
 
   try {
     app.parse(argc, argv);
@@ -120,6 +140,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  gb::set_max_input_size(max_input_size);
   try {
     if (*info) return run_info(info_input, info_json);
     if (*batch) return gb::cli::run_batch(batch_request);

@@ -5,10 +5,12 @@ add_library(goldbridge_core STATIC
   file_source.cpp
   hl_names.cpp
   files.cpp
+  outside_files.cpp
   linear_movement.cpp
   math.cpp
   scene.cpp
   strings.cpp
+  temp_files.cpp
 )
 target_link_libraries(goldbridge_core PUBLIC glm::glm)
 

@@ -3,9 +3,14 @@
 #include "core/error.h"
 #include "core/strings.h"
 
+#include "core/temp_files.h"
+
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 #include <vector>
@@ -14,41 +19,156 @@ namespace gb {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::atomic<uint64_t> g_max_input_size{kDefaultMaxInputSize};
+thread_local FilesReadLog* t_read_log = nullptr;
+
+// What a file that is not regular is, for the message.
+std::string kind_problem(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a folder";
+  if (S_ISFIFO(mode)) return "not a regular file (a FIFO)";
+  if (S_ISCHR(mode)) return "not a regular file (a character device)";
+  if (S_ISBLK(mode)) return "not a regular file (a block device)";
+  if (S_ISSOCK(mode)) return "not a regular file (a socket)";
+  return "not a regular file";
+}
+
+// An open regular file; the kind is checked on the opened descriptor (O_NONBLOCK: opening
+// a FIFO must not wait for a writer).
+class OpenFile {
+public:
+  explicit OpenFile(const fs::path& path) : name_(path.string()) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd_ < 0)
+      fail_in_file(name_, errno == ENOENT ? std::string("no such file")
+                                          : "cannot open file for reading: " +
+                                                std::string(std::strerror(errno)));
+    struct stat info {};
+    if (::fstat(fd_, &info) != 0) fail_in_file(name_, "cannot tell the file's size");
+    if (!S_ISREG(info.st_mode)) fail_in_file(name_, kind_problem(info.st_mode));
+    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+    size_ = uint64_t(info.st_size);
+    if (t_read_log) t_read_log->add(path);
+  }
+  ~OpenFile() { ::close(fd_); }
+  OpenFile(const OpenFile&) = delete;
+  OpenFile& operator=(const OpenFile&) = delete;
+
+  uint64_t size() const { return size_; }
+  // Up to `count` bytes from the start (fewer at the end of the file).
+  std::string read(size_t count) const {
+    std::string bytes(count, '\0');
+    size_t done = 0;
+    while (done < count) {
+      const ssize_t got = ::read(fd_, bytes.data() + done, count - done);
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) fail_in_file(name_, "read error: " + std::string(std::strerror(errno)));
+      if (got == 0) break;
+      done += size_t(got);
+    }
+    bytes.resize(done);
+    return bytes;
+  }
+
+private:
+  std::string name_;
+  int fd_ = -1;
+  uint64_t size_ = 0;
+};
+
+} // namespace
+
+void set_max_input_size(uint64_t bytes) {
+  g_max_input_size = bytes;
+}
+uint64_t max_input_size() {
+  return g_max_input_size;
+}
+
+FilesReadLog::FilesReadLog() : outer_(t_read_log) {
+  t_read_log = this;
+}
+FilesReadLog::~FilesReadLog() {
+  t_read_log = outer_;
+}
+
 std::string read_file(const fs::path& path) {
   // One sized read: the whole-file reads of a compile (hundreds of SMDs) are a measurable part
   // of its time, and stream iterators copy a byte at a time.
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) fail_in_file(path.string(), "cannot open file for reading");
-  const std::streamoff size = in.tellg();
-  if (size < 0) fail_in_file(path.string(), "cannot tell the file's size");
-  std::string bytes(size_t(size), '\0');
-  in.seekg(0);
-  if (size > 0 && !in.read(bytes.data(), size)) fail_in_file(path.string(), "read error");
-  return bytes;
+  const OpenFile file(path);
+  if (file.size() > max_input_size())
+    fail_in_file(path.string(), "the file is " + std::to_string(file.size()) +
+                                    " bytes, more than the input size limit of " +
+                                    std::to_string(max_input_size()) +
+                                    " bytes (--max-input-size raises it)");
+  return file.read(size_t(file.size()));
+}
+
+std::string read_file_head(const fs::path& path, size_t count) {
+  const OpenFile file(path);
+  return file.read(size_t(std::min<uint64_t>(count, file.size())));
+}
+
+std::string not_a_regular_file(const fs::path& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) return {};
+  return kind_problem(info.st_mode);
+}
+
+void refuse_output_over_input(const fs::path& output, const std::vector<fs::path>& read,
+                              const std::string& input) {
+  std::error_code ec;
+  const bool exists = fs::exists(output, ec);
+  const fs::path where = fs::weakly_canonical(output, ec);
+  for (const fs::path& file : read) {
+    std::error_code file_ec;
+    const bool same = exists ? fs::equivalent(output, file, file_ec)
+                             : fs::weakly_canonical(file, file_ec) == where;
+    if (same)
+      fail_in_file(input, "the output " + output.string() + " is " +
+                              (file == fs::path(input)
+                                   ? std::string("the input itself")
+                                   : "a file this command reads (" + file.string() + ")") +
+                              "; refusing to write over it");
+  }
+}
+
+// The bytes into a new file at `temp`; never through a link planted at that name.
+static void write_new_file(const fs::path& temp, std::string_view bytes, const std::string& name) {
+  std::error_code ignored;
+  fs::remove(temp, ignored); // a stale one of a process that had our pid
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0)
+    fail_in_file(name, "cannot open file for writing: " + std::string(std::strerror(errno)));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) break;
+    done += size_t(wrote);
+  }
+  const bool closed = ::close(fd) == 0;
+  if (done < bytes.size() || !closed) {
+    fs::remove(temp, ignored);
+    fail_in_file(name, "write error");
+  }
 }
 
 void write_file_atomic(const fs::path& path, std::string_view bytes) {
   fs::path temp = path;
   temp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) fail_in_file(path.string(), "cannot open file for writing");
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      fail_in_file(path.string(), "write error");
-    }
-  }
+  fs::path aside = path;
+  aside += ".old-" + std::to_string(::getpid());
+  // Until the end, a signal that ends the process removes the temporary file and puts the
+  // old output back (core/temp_files.h).
+  const InFlightWrite in_flight(temp, aside, path);
+  write_new_file(temp, bytes, path.string());
   // An existing output is first moved aside, then deleted: renaming over it makes ext4
   // (auto_da_alloc) write the new file's data out during the rename, 4-11 ms for a 4 MB .glb,
   // more than a tenth of a whole conversion. The path holds the old complete file, then
   // briefly nothing, then the new complete file; never a part of either.
   std::error_code ec;
-  fs::path aside = path;
-  aside += ".old-" + std::to_string(::getpid());
   bool moved_aside = false;
   if (fs::is_regular_file(path, ec)) {
     fs::rename(path, aside, ec);

@@ -2,15 +2,56 @@
 // half-written output ever), and the case-insensitive lookup real model sources need.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gb {
 
-// The whole file as bytes; throws gb::Error naming the file when it cannot be read.
+// The largest file a reader takes whole (--max-input-size): generous for the largest real
+// FBX, and it stops a 2 GB sparse file from costing seconds and gigabytes before its refusal.
+constexpr uint64_t kDefaultMaxInputSize = uint64_t(1) << 30;
+void set_max_input_size(uint64_t bytes); // process-wide, set once by the command line
+uint64_t max_input_size();
+
+// The whole file as bytes; throws gb::Error naming the file when it cannot be read, is not a
+// regular file (or a link to one: a FIFO or a device would block or never end, a folder is
+// no file), or is larger than max_input_size(). The check is made on the opened file, so
+// nothing can be swapped in between.
 std::string read_file(const std::filesystem::path& path);
+
+// The first `count` bytes (fewer when the file is shorter), with read_file's refusals except
+// the size limit: a reader checks the kind of a file before its size.
+std::string read_file_head(const std::filesystem::path& path, size_t count);
+
+// Why `path` is not a file a reader may open ("is a folder", "not a regular file (a FIFO)"),
+// following links; empty when it is a regular file or does not exist.
+std::string not_a_regular_file(const std::filesystem::path& path);
+
+// Every file read_file and read_file_head read on this thread while the log is alive (the
+// innermost log when they nest): what a command read, so that it never writes over one.
+class FilesReadLog {
+public:
+  FilesReadLog();
+  ~FilesReadLog();
+  FilesReadLog(const FilesReadLog&) = delete;
+  FilesReadLog& operator=(const FilesReadLog&) = delete;
+  const std::vector<std::filesystem::path>& files() const { return files_; }
+  void add(const std::filesystem::path& path) { files_.push_back(path); }
+
+private:
+  std::vector<std::filesystem::path> files_;
+  FilesReadLog* outer_;
+};
+
+// Throws gb::Error naming `input` when `output` is (same device and inode, or the same path
+// when it does not exist yet) one of `read`: a command must never write over what it reads.
+void refuse_output_over_input(const std::filesystem::path& output,
+                              const std::vector<std::filesystem::path>& read,
+                              const std::string& input);
 
 // Writes to "<path>.tmp-<pid>" in the same folder, then renames it to `path` (an existing
 // `path` is moved aside to "<path>.old-<pid>" first and deleted after). On any failure the

@@ -24,6 +24,9 @@ struct Context {
   std::string file;             // as messages name it
   std::filesystem::path folder; // the model's folder; empty when reading from memory
   bool external_files = false;  // .mtl and texture files may be looked up in `folder`
+  bool allow_outside = false;   // ... and outside it (core/outside_files.h)
+  // Companions refused for lying outside `folder`, filled during the (const) import.
+  mutable std::set<std::string> refused_outside;
   std::vector<std::string> warnings;
   std::set<std::string> warned; // keys of once-per-file warnings
   void warn(const std::string& text);

@@ -5,6 +5,7 @@
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/outside_files.h"
 #include "importers/assimp/fbx_binary_check.h"
 
 #include <chrono>
@@ -36,7 +37,7 @@ class ModelFiles : public Assimp::IOSystem {
 public:
   ModelFiles(std::string name, std::string bytes, const Context& ctx)
       : name_(std::move(name)), bytes_(std::move(bytes)), folder_(ctx.folder),
-        external_(ctx.external_files) {}
+        external_(ctx.external_files), ctx_(ctx) {}
 
   bool Exists(const char* path) const override { return path == name_ || locate(path).has_value(); }
   char getOsSeparator() const override { return '/'; }
@@ -67,6 +68,10 @@ private:
     std::optional<fs::path> found = find_file_ignore_case(folder_, relative);
     std::error_code ec;
     if (found && !fs::is_regular_file(*found, ec)) return std::nullopt;
+    if (found && !ctx_.allow_outside && !lies_inside(*found, folder_)) {
+      ctx_.refused_outside.insert(relative);
+      return std::nullopt;
+    }
     return found;
   }
 
@@ -74,6 +79,7 @@ private:
   std::string bytes_;
   fs::path folder_;
   bool external_;
+  const Context& ctx_;
 };
 
 void append_utf8(std::string& out, uint32_t code) {
@@ -174,6 +180,8 @@ const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const s
   }
   if (!scene) ctx.fail(std::string("Assimp cannot read it: ") + importer.GetErrorString());
   if (scene->mNumMeshes == 0 || !scene->mRootNode) ctx.fail("no meshes");
+  for (const std::string& reference : ctx.refused_outside)
+    ctx.warn(outside_reference_text(reference));
   return scene;
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/outside_files.h"
 #include "core/strings.h"
 #include "importers/image/image_reader.h"
 
@@ -75,13 +76,16 @@ Image embedded_image(const aiTexture& texture, int index) {
 
 // The texture file: the path as written below the model's folder, else its bare file name
 // there (exporters often write absolute paths of the artist's machine).
-std::optional<fs::path> texture_file(const Context& ctx, const std::string& path) {
+// A file outside the model's folder tree is refused (core/outside_files.h): *outside says so.
+std::optional<fs::path> texture_file(const Context& ctx, const std::string& path, bool* outside) {
   if (!ctx.external_files) return std::nullopt;
   std::error_code ec;
   for (const std::string& candidate :
        {normalize_separators(path), fs::path(normalize_separators(path)).filename().string()}) {
     const std::optional<fs::path> found = find_file_ignore_case(ctx.folder, candidate);
-    if (found && fs::is_regular_file(*found, ec)) return found;
+    if (!found || !fs::is_regular_file(*found, ec)) continue;
+    if (ctx.allow_outside || lies_inside(*found, ctx.folder)) return found;
+    *outside = true;
   }
   return std::nullopt;
 }
@@ -89,10 +93,13 @@ std::optional<fs::path> texture_file(const Context& ctx, const std::string& path
 int load_image(Context& ctx, const aiScene& scene, const std::string& path, ImageCache& cache,
                Scene& out) {
   const auto [embedded, index] = scene.GetEmbeddedTextureAndIndex(path.c_str());
-  const std::optional<fs::path> file = embedded ? std::nullopt : texture_file(ctx, path);
+  bool outside = false;
+  const std::optional<fs::path> file = embedded ? std::nullopt : texture_file(ctx, path, &outside);
   const std::string key = embedded ? "*" + std::to_string(index) : file ? file->string() : "";
   if (key.empty()) {
-    ctx.warn("texture '" + path + "' not found; the material keeps its diffuse colour");
+    ctx.warn_once("texture " + path, (outside ? "texture " + outside_reference_text(path)
+                                              : "texture '" + path + "' not found") +
+                                         "; the material keeps its diffuse colour");
     return -1;
   }
   if (const auto found = cache.find(key); found != cache.end()) return found->second;

@@ -34,6 +34,7 @@ Scene read_assimp(const std::filesystem::path& path, std::vector<std::string>* w
   ctx.file = path.string();
   ctx.folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   ctx.external_files = true;
+  ctx.allow_outside = options.allow_outside_files;
   return read_document(read_file(path), ctx.file, ctx, warnings, options);
 }
 

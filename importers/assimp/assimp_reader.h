@@ -49,6 +49,9 @@ namespace gb {
 
 struct AssimpReadOptions {
   float fps = 30.0f; // rate animations are sampled at
+  // .mtl and texture files outside the model's folder tree are refused with a warning unless
+  // this is set (core/outside_files.h).
+  bool allow_outside_files = false;
 };
 
 // Warnings ("file: text") go to `warnings` when given, else to scene.warnings.

@@ -30,7 +30,7 @@ struct Context {
 
 // ---- gltf_load.cpp ----
 // Parses the file (tinygltf), refuses required extensions we cannot serve.
-void load_document(const std::filesystem::path& path, Context& ctx);
+void load_document(const std::filesystem::path& path, Context& ctx, bool allow_outside_files);
 
 // ---- gltf_reader.cpp ----
 // Every step after loading: skeleton, materials, meshes, animations, goldbridge extras.

@@ -1,5 +1,7 @@
 // Parsing with tinygltf, and the required extensions we refuse.
 #include "core/error.h"
+#include "core/files.h"
+#include "core/outside_files.h"
 #include "core/strings.h"
 #include "importers/gltf/gltf_internal.h"
 #include "importers/image/picture_header.h"
@@ -101,6 +103,51 @@ bool no_file_write(std::string* err, const std::string&, const std::vector<unsig
   return false;
 }
 
+// Files on disk, read through core/files (regular files only, the size limit) and kept to the
+// input's folder tree unless the user allows more (core/outside_files.h).
+struct DiskAccess {
+  std::filesystem::path folder;
+  bool allow_outside = false;
+  std::vector<std::string> refused; // references outside the folder, as the document names them
+};
+
+// The reference as the document wrote it: tinygltf joins it to the folder (or to ".").
+std::string reference_of(const std::string& path, const DiskAccess& access) {
+  for (const std::string& base : {access.folder.string(), std::string(".")}) {
+    const std::string prefix = base + "/";
+    if (!base.empty() && path.rfind(prefix, 0) == 0) return path.substr(prefix.size());
+  }
+  return path;
+}
+
+// Existence only (stat): the previous callback opened the file, which blocks on a FIFO.
+bool disk_file_exists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+// No shell-like expansion of a URI taken from a downloaded file.
+std::string disk_no_expansion(const std::string& path, void*) {
+  return path;
+}
+bool disk_file_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                    void* user) {
+  auto* access = static_cast<DiskAccess*>(user);
+  if (!access->allow_outside && !lies_inside(path, access->folder)) {
+    const std::string reference = reference_of(path, *access);
+    access->refused.push_back(reference);
+    if (err) *err += outside_reference_text(reference);
+    return false;
+  }
+  try {
+    const std::string bytes = read_file(path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const Error& e) {
+    if (err) *err += e.detail();
+    return false;
+  }
+}
+
 void report_load(const Context& ctx, bool ok, std::string error) {
   // A required extension explains a failure better than its consequence (missing buffers).
   check_required(ctx);
@@ -123,7 +170,14 @@ void Context::fail(const std::string& what) const {
   fail_in_file(file, what);
 }
 
-void load_document(const std::filesystem::path& path, Context& ctx) {
+void load_document(const std::filesystem::path& path, Context& ctx, bool allow_outside_files) {
+  // The file itself through core/files, so that a FIFO, a folder or a huge file is refused
+  // naming it before tinygltf sees anything.
+  const std::string bytes = read_file(path);
+  if (bytes.size() > UINT32_MAX) ctx.fail("larger than 4 GiB");
+  DiskAccess access;
+  access.folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  access.allow_outside = allow_outside_files;
   tinygltf::TinyGLTF loader;
   ImageFailures failures{&ctx.model, {}};
   loader.SetImageLoader(&load_image, &failures);
@@ -131,12 +185,25 @@ void load_document(const std::filesystem::path& path, Context& ctx) {
   // Set through the library, not left to the header's inline default: in the clang
   // (sanitizer) build that default was read as garbage by Debian's gcc-built libtinygltf,
   // which then jumped onto the stack.
-  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile,
-                         &tinygltf::WriteWholeFile, nullptr});
+  loader.SetFsCallbacks(
+      {&disk_file_exists, &disk_no_expansion, &disk_file_read, &no_file_write, &access});
   std::string error, warning;
   const bool binary = to_lower_ascii(path.extension().string()) == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&ctx.model, &error, &warning, path.string())
-                         : loader.LoadASCIIFromFile(&ctx.model, &error, &warning, path.string());
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const std::string base_dir = path.parent_path().string();
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&ctx.model, &error, &warning, data, length, base_dir)
+             : loader.LoadASCIIFromString(&ctx.model, &error, &warning, bytes.data(), length,
+                                          base_dir);
+  // tinygltf reports a buffer it could not read as an error and an image as a warning. A
+  // buffer outside the folder cannot fall back to anything: the file is refused, naming it;
+  // an image becomes the material's base colour (said by the materials).
+  for (const std::string& reference : access.refused) {
+    const std::string text = outside_reference_text(reference);
+    if (error.find(text) != std::string::npos) ctx.fail("buffer uri " + text);
+    ctx.warn("image uri " + text);
+  }
   report_load(ctx, ok, error);
   finish_load(ctx, warning, failures);
 }

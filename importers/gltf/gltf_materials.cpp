@@ -26,7 +26,9 @@ Image convert_image(Context& ctx, const tinygltf::Image& source, size_t index) {
   const size_t pixels = size_t(std::max(0, source.width)) * size_t(std::max(0, source.height));
   const int bytes = source.bits == 16 ? 2 : 1;
   if (source.component != 4 || pixels == 0 || source.image.size() < pixels * 4 * size_t(bytes)) {
-    ctx.warn("image " + std::to_string(index) + " (" + image.name + "): no pixels decoded");
+    ctx.warn("image " + std::to_string(index) + " (" + image.name +
+             "): no pixels decoded; materials using it get a "
+             "plain texture of their base colour");
     return image;
   }
   image.width = source.width;

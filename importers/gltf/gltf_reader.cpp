@@ -30,7 +30,7 @@ Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* war
                 const GltfReadOptions& options) {
   gltf_in::Context ctx;
   ctx.file = path.string();
-  gltf_in::load_document(path, ctx);
+  gltf_in::load_document(path, ctx, options.allow_outside_files);
   return gltf_in::scene_of_document(ctx, warnings, options);
 }
 

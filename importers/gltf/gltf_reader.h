@@ -40,6 +40,9 @@ namespace gb {
 
 struct GltfReadOptions {
   float fps = 30.0f; // sampling rate of animations without goldbridge extras
+  // Images and buffers outside the file's folder tree are refused (an image with a warning,
+  // a buffer with an error) unless this is set (core/outside_files.h).
+  bool allow_outside_files = false;
 };
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,

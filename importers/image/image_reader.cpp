@@ -44,6 +44,8 @@ void check_picture_size(std::span<const uint8_t> bytes, const std::string& file)
 Image read_image(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
+  if (const std::string problem = not_a_regular_file(path); !problem.empty())
+    fail_in_file(file, problem);
   if (!std::filesystem::is_regular_file(path, ec)) fail_in_file(file, "no such image file");
   const std::string bytes = read_file(path);
   check_picture_size({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()}, file);

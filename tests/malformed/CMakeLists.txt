@@ -7,9 +7,13 @@ gb_add_test(NAME test_malformed
     mdl_damage.cpp
     bmp_malformed_test.cpp
     fbx_malformed_test.cpp
+    files_malformed_test.cpp
     gltf_malformed_test.cpp
+    interrupted_test.cpp
     mdl_corpus_malformed_test.cpp
     mdl_malformed_test.cpp
+    outside_files_test.cpp
+    output_over_input_test.cpp
     parse_gltf_test.cpp
     qc_malformed_test.cpp
     smd_malformed_test.cpp

@@ -1,0 +1,212 @@
+// Files that are no files, and files too big to read whole (issue #12): a FIFO, a character
+// device (a link to /dev/zero) or a folder where a file is expected blocked forever or printed
+// std::bad_alloc without a name; a 2 GB sparse .mdl or .smd was read whole (seconds, gigabytes)
+// before its kind was checked. Each must now be refused at once, naming the file, with status
+// 1 and nothing written. Every run has a time limit, so a hang fails.
+#include "tests/malformed/malformed_support.h"
+#include "tests/support/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+#include <sys/stat.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace gb::test;
+
+constexpr const char* kTimeLimit = "timeout -k 5 20 ";
+
+RunResult run_limited(const std::string& arguments, const std::string& before = "") {
+  return run_shell(before + kTimeLimit + quoted(cli_path().string()) + " " + arguments);
+}
+
+bool is_empty_folder(const fs::path& dir) {
+  return !fs::exists(dir) || fs::directory_iterator(dir) == fs::directory_iterator();
+}
+
+// Status 1, the message names `file` and says `words`, nothing written into `out`.
+void expect_refused(const std::string& label, const std::string& arguments, const std::string& file,
+                    const std::string& words, const fs::path& out, const std::string& before = "") {
+  SCOPED_TRACE(label);
+  const RunResult run = run_limited(arguments, before);
+  EXPECT_NE(run.exit_code, 124) << "hung";
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find(fs::path(file).filename().string()), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(words), std::string::npos) << "no '" << words << "': " << run.output;
+  EXPECT_TRUE(is_empty_folder(out)) << "something was written into " << out;
+}
+
+void make_fifo(const fs::path& path) {
+  fs::create_directories(path.parent_path());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0644), 0) << path;
+}
+
+const char* const kInputKinds[] = {".glb", ".gltf", ".obj", ".fbx", ".mdl", ".smd", ".qc", ".bmp"};
+
+std::string output_for(const std::string& ext) {
+  return ext == ".mdl" ? "x.glb" : "x.mdl";
+}
+
+void expect_info_and_convert_refused(const std::string& label, const fs::path& input,
+                                     const std::string& words, const fs::path& out) {
+  const std::string ext = input.extension().string();
+  expect_refused(label + " info", "info " + quoted(input.string()), input.string(), words, out);
+  expect_refused(label + " convert",
+                 "convert " + quoted(input.string()) + " " +
+                     quoted((out / output_for(ext)).string()),
+                 input.string(), words, out);
+}
+
+TEST(MalformedFiles, FifoInputIsRefusedUnopened) {
+  for (const std::string ext : kInputKinds) {
+    const CaseDirs dirs = case_dirs("files/fifo_" + ext.substr(1));
+    make_fifo(dirs.in / ("pipe" + ext));
+    expect_info_and_convert_refused("fifo " + ext, dirs.in / ("pipe" + ext),
+                                    "not a regular file (a FIFO)", dirs.out);
+  }
+}
+
+TEST(MalformedFiles, CharacterDeviceInputIsRefused) {
+  for (const std::string ext : kInputKinds) {
+    const CaseDirs dirs = case_dirs("files/device_" + ext.substr(1));
+    fs::create_symlink("/dev/zero", dirs.in / ("zero" + ext));
+    expect_info_and_convert_refused("device " + ext, dirs.in / ("zero" + ext),
+                                    "not a regular file (a character device)", dirs.out);
+  }
+}
+
+TEST(MalformedFiles, FolderInputIsRefused) {
+  for (const std::string ext : kInputKinds) {
+    const CaseDirs dirs = case_dirs("files/folder_" + ext.substr(1));
+    fs::create_directories(dirs.in / ("d" + ext));
+    expect_info_and_convert_refused("folder " + ext, dirs.in / ("d" + ext), "is a folder",
+                                    dirs.out);
+  }
+}
+
+// The crate's QC with one of the files it pulls in replaced by `make` (a FIFO, a device...).
+void expect_crate_part_refused(const std::string& label, const std::string& part,
+                               const std::function<void(const fs::path&)>& make,
+                               const std::string& words, const std::string& qc_tail = "") {
+  const CaseDirs dirs = case_dirs("files/qc_" + label);
+  fs::copy(source_dir() / "fixtures/crate", dirs.in, fs::copy_options::recursive);
+  if (!qc_tail.empty()) {
+    std::ofstream(dirs.in / "crate.qc", std::ios::app) << qc_tail;
+  }
+  fs::remove(dirs.in / part);
+  make(dirs.in / part);
+  const std::string qc = quoted((dirs.in / "crate.qc").string());
+  expect_refused(label + " compile",
+                 "compile " + qc + " -o " + quoted((dirs.out / "c.mdl").string()), part, words,
+                 dirs.out);
+  expect_refused(label + " info", "info " + qc, part, words, dirs.out);
+}
+
+TEST(MalformedFiles, QcPartsThatAreNoFilesAreRefused) {
+  expect_crate_part_refused("smd_fifo", "crate_ref.smd", make_fifo, "not a regular file (a FIFO)");
+  expect_crate_part_refused(
+      "smd_device", "crate_idle.smd", [](const fs::path& p) { fs::create_symlink("/dev/zero", p); },
+      "not a regular file (a character device)");
+  expect_crate_part_refused(
+      "bmp_folder", "crate.bmp", [](const fs::path& p) { fs::create_directories(p); },
+      "is a folder");
+  expect_crate_part_refused("include_fifo", "extra.qci", make_fifo, "not a regular file (a FIFO)",
+                            "\n$include \"extra.qci\"\n");
+}
+
+// The Blender character as .gltf with its .bin and PNG beside it, `part` replaced by `make`.
+fs::path character_with(const CaseDirs& dirs, const std::string& part,
+                        const std::function<void(const fs::path&)>& make) {
+  for (const char* name :
+       {"character_separate.gltf", "character_separate.bin", "character_skin.png"})
+    fs::copy_file(source_dir() / "fixtures/blender" / name, dirs.in / name);
+  fs::remove(dirs.in / part);
+  make(dirs.in / part);
+  return dirs.in / "character_separate.gltf";
+}
+
+TEST(MalformedFiles, GltfImageThatIsAFifoOnlyCostsTheTexture) {
+  const CaseDirs dirs = case_dirs("files/gltf_image_fifo");
+  const fs::path gltf = character_with(dirs, "character_skin.png", make_fifo);
+  const RunResult run =
+      run_limited("convert " + quoted(gltf.string()) + " " + quoted((dirs.out / "c.mdl").string()));
+  EXPECT_NE(run.exit_code, 124) << "hung";
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("not a regular file (a FIFO)"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::is_regular_file(dirs.out / "c.mdl"));
+}
+
+TEST(MalformedFiles, GltfBufferThatIsNoFileIsRefused) {
+  const CaseDirs dirs = case_dirs("files/gltf_buffer_fifo");
+  const fs::path gltf = character_with(dirs, "character_separate.bin", make_fifo);
+  expect_info_and_convert_refused("buffer fifo", gltf, "not a regular file (a FIFO)", dirs.out);
+  const CaseDirs folder = case_dirs("files/gltf_buffer_folder");
+  const fs::path other = character_with(folder, "character_separate.bin",
+                                        [](const fs::path& p) { fs::create_directories(p); });
+  expect_info_and_convert_refused("buffer folder", other, "is a folder", folder.out);
+}
+
+// A file of `size` bytes that costs no disk: `start`, then a hole.
+void write_sparse(const fs::path& path, const std::string& start, uintmax_t size) {
+  write_bytes(path, start);
+  fs::resize_file(path, size);
+}
+
+constexpr uintmax_t k2GB = uintmax_t(2) << 30;
+
+TEST(MalformedFiles, HugeSmdIsRefusedBySizeBeforeItIsRead) {
+  const CaseDirs dirs = case_dirs("files/huge_smd");
+  const fs::path smd = dirs.in / "huge.smd";
+  write_sparse(smd, "version 1\nnodes\n", k2GB);
+  expect_info_and_convert_refused("2 GB smd", smd, "more than the input size limit", dirs.out);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+TEST(MalformedFiles, HugeMdlOfZerosIsToldItIsNoModelFromItsFirstBytes) {
+  const CaseDirs dirs = case_dirs("files/huge_mdl");
+  const fs::path mdl = dirs.in / "zeros.mdl";
+  write_sparse(mdl, "", k2GB);
+  // With 1.5 GB of address space a whole-file read cannot even start: only a reader that
+  // looks at the first bytes first gets to say what is wrong (the sanitizer's shadow memory
+  // needs more, so there the limit is left out and the time limit alone stands).
+  const std::string limit = kAddressSanitizer ? "" : "ulimit -v 1500000; ";
+  expect_refused("2 GB mdl", "info " + quoted(mdl.string()), mdl.string(), "zeros.mdl: byte 0",
+                 dirs.out, limit);
+  expect_refused("2 GB mdl convert",
+                 "convert " + quoted(mdl.string()) + " " + quoted((dirs.out / "z.glb").string()),
+                 mdl.string(), "not a GoldSrc studio model", dirs.out, limit);
+}
+
+TEST(MalformedFiles, MaxInputSizeRefusesLargerFiles) {
+  const CaseDirs dirs = case_dirs("files/max_input_size");
+  fs::copy(source_dir() / "fixtures/crate", dirs.in, fs::copy_options::recursive);
+  const std::string qc = quoted((dirs.in / "crate.qc").string());
+  expect_refused("compile",
+                 "compile " + qc + " --max-input-size 100 -o " +
+                     quoted((dirs.out / "c.mdl").string()),
+                 "crate.qc", "more than the input size limit of 100 bytes", dirs.out);
+  // An SMD the QC pulls in is held to the same limit.
+  const uintmax_t qc_size = fs::file_size(dirs.in / "crate.qc");
+  expect_refused("compile smd",
+                 "compile " + qc + " --max-input-size " + std::to_string(qc_size) + " -o " +
+                     quoted((dirs.out / "c.mdl").string()),
+                 ".smd", "more than the input size limit", dirs.out);
+  const RunResult help = run_limited("convert --help");
+  EXPECT_NE(help.output.find("--max-input-size"), std::string::npos) << help.output;
+}
+
+} // namespace
