@@ -29,7 +29,7 @@ std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& ou
 }
 
 fs::path run_compile(const CompileRequest& request) {
-  FilesReadLog read; // the QC, its includes, SMDs and BMPs: never written over
+  FilesReadLog read(request.qc.string()); // the QC, its includes, SMDs and BMPs: never written over
   Scene scene = read_qc(request.qc);
   CompileOptions options = request.options;
   options.source_name = request.qc.string();

@@ -80,7 +80,8 @@ fs::path run_convert(const ConvertRequest& request) {
   load.metres_per_unit = request.scale;
   load.fps = request.fps;
   load.allow_outside_files = request.allow_outside_files;
-  FilesReadLog read; // the input, companions, textures, the fragment: never written over
+  FilesReadLog read(
+      request.input.string()); // the input, companions, textures, the fragment: never written over
   Scene scene = load_scene(request.input, load);
   // What the readers could not use (a missing texture become a plain base colour, ...).
   for (const std::string& warning : scene.warnings) messages.push_back("warning: " + warning);

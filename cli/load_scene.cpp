@@ -19,21 +19,22 @@ std::string extension_of(const std::filesystem::path& path) {
   return to_lower_ascii(path.extension().string());
 }
 
-// Where the first line that is neither blank nor a `//` comment ends, after a UTF-8 byte order
-// mark: npos when it does not end within `head` and `head` is not the whole file.
+// Where the first line that is neither blank nor a `//` comment ends (or where `head` cuts
+// it, when enough of its first word is there), after a UTF-8 byte order mark: npos when
+// `head` does not tell.
 static size_t first_content_line_end(std::string_view head, bool whole_file, size_t* start) {
   size_t at = head.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
   while (at < head.size()) {
     size_t end = head.find('\n', at);
-    if (end == std::string_view::npos) {
-      if (!whole_file) return std::string_view::npos;
-      end = head.size();
-    }
+    const bool cut = end == std::string_view::npos && !whole_file;
+    if (end == std::string_view::npos) end = head.size();
     const size_t first = head.find_first_not_of(" \t\r", at);
     if (first < end && head.compare(first, 2, "//") != 0) {
+      if (cut && end - first < 8) return std::string_view::npos;
       *start = first;
       return end;
     }
+    if (cut) return std::string_view::npos;
     at = end + 1;
   }
   return std::string_view::npos;

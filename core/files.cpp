@@ -86,7 +86,7 @@ uint64_t max_input_size() {
   return g_max_input_size;
 }
 
-FilesReadLog::FilesReadLog() : outer_(t_read_log) {
+FilesReadLog::FilesReadLog(std::string input) : input_(std::move(input)), outer_(t_read_log) {
   t_read_log = this;
 }
 FilesReadLog::~FilesReadLog() {
@@ -156,6 +156,7 @@ static void write_new_file(const fs::path& temp, std::string_view bytes, const s
 }
 
 void write_file_atomic(const fs::path& path, std::string_view bytes) {
+  if (t_read_log) refuse_output_over_input(path, t_read_log->files(), t_read_log->input());
   fs::path temp = path;
   temp += ".tmp-" + std::to_string(::getpid());
   fs::path aside = path;

@@ -33,16 +33,20 @@ std::string not_a_regular_file(const std::filesystem::path& path);
 
 // Every file read_file and read_file_head read on this thread while the log is alive (the
 // innermost log when they nest): what a command read, so that it never writes over one.
+// write_file_atomic refuses, naming `input` (the file the user gave), to write over any of
+// them; a command checks its main outputs itself before it writes anything.
 class FilesReadLog {
 public:
-  FilesReadLog();
+  explicit FilesReadLog(std::string input);
   ~FilesReadLog();
   FilesReadLog(const FilesReadLog&) = delete;
   FilesReadLog& operator=(const FilesReadLog&) = delete;
   const std::vector<std::filesystem::path>& files() const { return files_; }
+  const std::string& input() const { return input_; }
   void add(const std::filesystem::path& path) { files_.push_back(path); }
 
 private:
+  std::string input_;
   std::vector<std::filesystem::path> files_;
   FilesReadLog* outer_;
 };

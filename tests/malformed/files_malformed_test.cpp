@@ -162,6 +162,11 @@ TEST(MalformedFiles, HugeSmdIsRefusedBySizeBeforeItIsRead) {
   const fs::path smd = dirs.in / "huge.smd";
   write_sparse(smd, "version 1\nnodes\n", k2GB);
   expect_info_and_convert_refused("2 GB smd", smd, "more than the input size limit", dirs.out);
+  // Zeros: no SMD at all, told from the first line before the size.
+  const fs::path zeros = dirs.in / "zeros.smd";
+  write_sparse(zeros, "", k2GB);
+  expect_info_and_convert_refused("2 GB of zeros", zeros, "zeros.smd:1:1: expected 'version 1'",
+                                  dirs.out);
 }
 
 #if defined(__SANITIZE_ADDRESS__)

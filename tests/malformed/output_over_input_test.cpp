@@ -64,6 +64,11 @@ TEST(OutputOverInput, ConvertRefusesToRewriteItsInput) {
   ASSERT_EQ(run_cli("convert " + quoted(mdl.string()) + " " + quoted(glb.string())).exit_code, 0);
   expect_refused_unchanged("glb", "convert " + quoted(glb.string()) + " " + quoted(glb.string()),
                            glb, glb.string());
+  // A QC project written beside the QC it came from: its SMDs would replace the sources.
+  expect_refused_unchanged("qc project",
+                           "convert " + quoted((in / "crate.qc").string()) + " " +
+                               quoted((in / "crate2.qc").string()),
+                           in / "crate_ref.smd", (in / "crate.qc").string());
   // A QC input: its SMDs are read too.
   expect_refused_unchanged("qc",
                            "convert " + quoted((in / "crate.qc").string()) + " " +
