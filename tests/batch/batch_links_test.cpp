@@ -115,9 +115,14 @@ TEST(BatchLinks, HangupFinishesTheFilesInFlightAndLeavesNoTemporaryFile) {
   GB_REQUIRE_CORPUS(corpus);
   const fs::path dir = gb::test::scratch_dir("batch_links_hup");
   make_replicated_input(dir / "in", corpus, 300);
+  // SIGHUP once the first file is done (its progress line is out): by then the handler is set.
+  const std::string log = quoted(dir / "hup.log");
+  const std::string command = quoted(gb::test::cli_path()) + " batch " + quoted(dir / "in") + " " +
+                              quoted(dir / "out") + " --to glb -j2";
   const RunResult run = gb::test::run_shell(
-      "timeout --preserve-status -s HUP 0.7 " + quoted(gb::test::cli_path()) + " batch " +
-      quoted(dir / "in") + " " + quoted(dir / "out") + " --to glb -j2");
+      "{ " + command + " > " + log + " 2>&1 & pid=$!; i=0; while [ ! -s " + log +
+      " ] && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done; kill -HUP $pid; wait $pid; " +
+      "status=$?; cat " + log + "; exit $status; }");
   EXPECT_EQ(run.exit_code, 130) << run.output;
   EXPECT_TRUE(temp_files(dir / "out").empty());
   for (const auto& [path, bytes] : file_bytes(dir / "out"))
