@@ -47,6 +47,9 @@ struct GltfReadOptions {
   // axes: Z up, a character facing -Y) as it was meant. With Y, a Blender-made file whose
   // content is tallest along Z gets one warning suggesting Z; the reader never guesses.
   UpAxis up = UpAxis::Y;
+  // Images and buffers outside the file's folder tree are refused (an image with a warning,
+  // a buffer with an error) unless this is set (core/outside_files.h).
+  bool allow_outside_files = false;
 };
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,
