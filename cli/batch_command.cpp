@@ -6,6 +6,7 @@
 #include "cli/batch_run.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/strings.h"
 
 #include <chrono>
 #include <cstdio>
@@ -31,7 +32,8 @@ void print_summary(const std::vector<BatchItem>& items, double seconds, bool qui
   }
   for (const BatchItem& item : items)
     if (item.status == BatchStatus::failed)
-      std::fprintf(stderr, "failed %s: %s\n", item.input.c_str(), item.reason.c_str());
+      std::fprintf(stderr, "%s\n",
+                   escape_control_characters("failed " + item.input + ": " + item.reason).c_str());
 }
 
 } // namespace

@@ -1,5 +1,7 @@
 #include "cli/batch_progress.h"
 
+#include "core/strings.h"
+
 #include <cstdio>
 #include <unistd.h>
 
@@ -50,7 +52,7 @@ void BatchProgress::finished(const BatchItem& item) {
   const bool ok = item.status == BatchStatus::converted || item.status == BatchStatus::up_to_date;
   const char* word = item.status == BatchStatus::converted ? "ok" : status_name(item.status);
   std::fprintf(stderr, "[%zu/%zu] %s %s (%.2f s)\n", done_, total_, word,
-               (ok ? item.output : item.input).c_str(), item.seconds);
+               escape_control_characters(ok ? item.output : item.input).c_str(), item.seconds);
 }
 
 void BatchProgress::close() {
@@ -69,8 +71,8 @@ void BatchProgress::draw_bar() {
   bar.append(size_t(width - filled), '.');
   std::string eta = rate > 0.0 ? std::to_string(int(double(total_ - done_) / rate + 0.5)) + " s"
                                : std::string("?");
-  std::string name =
-      current_.size() > 40 ? "..." + current_.substr(current_.size() - 37) : current_;
+  const std::string shown = escape_control_characters(current_);
+  std::string name = shown.size() > 40 ? "..." + shown.substr(shown.size() - 37) : shown;
   std::fprintf(stderr, "\r\033[K[%s] %zu/%zu %.1f files/s ETA %s  %s", bar.c_str(), done_, total_,
                rate, eta.c_str(), name.c_str());
   std::fflush(stderr);

@@ -1,6 +1,8 @@
 #include "cli/compile_command.h"
 
 #include "core/files.h"
+#include "core/strings.h"
+#include "formats/mdl/mdl_layout.h"
 #include "importers/qc/qc_reader.h"
 
 #include <cstdio>
@@ -20,18 +22,21 @@ static fs::path default_output(const Scene& scene, const fs::path& qc) {
 }
 
 fs::path run_compile(const CompileRequest& request) {
-  Scene scene = read_qc(request.qc);
+  QcReadOptions qc_options;
+  qc_options.max_triangles_per_mesh = mdl::kMaxTriangles; // refused as the SMD is read
+  Scene scene = read_qc(request.qc, qc_options);
   CompileOptions options = request.options;
   options.source_name = request.qc.string();
   std::vector<std::string> messages;
   compiled::Model model = compile_model(scene, options, &messages);
-  MdlFiles files = serialize_model(model);
+  MdlFiles files = serialize_model(model, request.qc.string());
   fs::path output = request.output ? *request.output : default_output(scene, request.qc);
   write_model_files(files, output);
   if (!request.quiet) {
     for (const std::string& warning : scene.warnings)
-      std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    for (const std::string& message : messages) std::printf("%s\n", message.c_str());
+      std::fprintf(stderr, "warning: %s\n", escape_control_characters(warning).c_str());
+    for (const std::string& message : messages)
+      std::printf("%s\n", escape_control_characters(message).c_str());
     std::printf("wrote %s (%zu bytes)\n", output.string().c_str(), files.main.size());
   }
   return output;

@@ -3,10 +3,12 @@
 #include "cli/load_scene.h"
 #include "core/error.h"
 #include "core/linear_movement.h"
+#include "core/strings.h"
 #include "core/to_goldsrc/prepare.h"
 #include "exporters/gltf/gltf_writer.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
+#include "formats/mdl/mdl_layout.h"
 #include "importers/qc/qc_fragment.h"
 
 #include <cstdio>
@@ -17,14 +19,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_qc_output(Scene scene, const fs::path& qc, bool lossless) {
+// Renamings go to `messages` as "<input>: renamed ...", or are printed when it is nullptr.
+void write_qc_output(Scene scene, const fs::path& qc, bool lossless, const fs::path& input,
+                     std::vector<std::string>* messages) {
   // Compiled walks had their travel extracted; sources must travel again so that the
   // compiler's LX/LY/LZ extraction finds the same linear movement.
   restore_linear_movement(scene);
   QcWriteOptions options;
   options.smd.lossless = lossless;
+  std::vector<std::string> renames;
+  options.messages = &renames;
   if (!qc.parent_path().empty()) fs::create_directories(qc.parent_path());
   write_qc_project(scene, qc, options);
+  for (const std::string& rename : renames) {
+    const std::string line = input.string() + ": " + rename;
+    if (messages)
+      messages->push_back(line);
+    else
+      std::printf("%s\n", escape_control_characters(line).c_str());
+  }
 }
 
 fs::path output_path(const ConvertRequest& request, std::string* kind) {
@@ -77,6 +90,8 @@ fs::path run_convert(const ConvertRequest& request) {
   LoadOptions load;
   load.metres_per_unit = request.scale;
   load.fps = request.fps;
+  load.max_pixels = uint64_t(request.max_megapixels) << 20;
+  if (kind == "mdl") load.max_triangles_per_mesh = mdl::kMaxTriangles;
   Scene scene = load_scene(request.input, load);
   if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
     prepare_modern_scene(scene, request, messages);
@@ -85,22 +100,23 @@ fs::path run_convert(const ConvertRequest& request) {
     options.scale = request.scale;
     write_gltf(scene, output, options);
   } else if (kind == "qc") {
-    write_qc_output(std::move(scene), output, request.lossless);
+    write_qc_output(std::move(scene), output, request.lossless, request.input, &messages);
   } else {
     CompileOptions options;
     options.source_name = request.input.string();
     if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
-    write_model_files(serialize_model(compile_model(scene, options)), output);
+    write_model_files(serialize_model(compile_model(scene, options), options.source_name), output);
   }
   if (!request.messages)
-    for (const std::string& line : local_messages) std::printf("%s\n", line.c_str());
+    for (const std::string& line : local_messages)
+      std::printf("%s\n", escape_control_characters(line).c_str());
   return output;
 }
 
 fs::path run_decompile(const fs::path& model, const fs::path& out_dir, bool lossless) {
   if (extension_of(model) != ".mdl") fail_in_file(model.string(), "decompile reads a GoldSrc .mdl");
   fs::path qc = out_dir / (model.stem().string() + ".qc");
-  write_qc_output(load_scene(model), qc, lossless);
+  write_qc_output(load_scene(model), qc, lossless, model, nullptr);
   return qc;
 }
 

@@ -1,6 +1,8 @@
 // `goldbridge convert IN OUT` and `goldbridge decompile MODEL.mdl OUTDIR`.
 #pragma once
 
+#include "importers/image/picture_header.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +21,8 @@ struct ConvertRequest {
   float helper_step = 0.25f;
   int max_texture = 512;
   int max_bones = 127;
+  int max_megapixels = int(kDefaultMaxModelPixels >>
+                           20); // --max-pixels: all source textures of one model, in 2^20 pixels
   // QC commands applied to the converted model ($sequence options, events, attachments...);
   // empty = <input stem>.qci beside the input when it exists.
   std::filesystem::path qc_fragment;

@@ -1,5 +1,8 @@
 #include "cli/info.h"
 
+#include "cli/load_scene.h"
+#include "core/strings.h"
+
 #include <algorithm>
 
 namespace gb::cli {
@@ -113,8 +116,23 @@ Json describe_scene(const Scene& scene, const std::string& file) {
               {"warnings", scene.warnings}};
 }
 
+// Names are the file's own bytes: a newline or an escape sequence in one must not fake lines.
+Json describe_file(const std::string& file) {
+  LoadOptions options;
+  size_t smd_triangles = 0;
+  const bool smd = extension_of(file) == ".smd";
+  if (smd) options.triangle_count = &smd_triangles;
+  const Scene scene = load_scene(file, options);
+  Json description = describe_scene(scene, file);
+  if (smd && !description["meshes"].empty()) {
+    description["triangle_count"] = smd_triangles;
+    description["meshes"][0]["triangles"] = smd_triangles; // an SMD has one mesh
+  }
+  return description;
+}
+
 static void append_line(std::string& out, const std::string& line) {
-  out += line + "\n";
+  out += escape_control_characters(line) + "\n";
 }
 
 static std::string join_names(const Json& list) {

@@ -31,7 +31,7 @@ static Scene scene_of_image(const std::filesystem::path& path) {
 static Scene scene_of_model(const std::filesystem::path& path) {
   DiskFileSource disk;
   std::vector<std::string> warnings;
-  Scene scene = mdl_to_scene(read_mdl(path, disk, &warnings));
+  Scene scene = mdl_to_scene(read_mdl(path, disk, &warnings), path.string());
   scene.warnings.insert(scene.warnings.begin(), warnings.begin(), warnings.end());
   return scene;
 }
@@ -54,13 +54,25 @@ bool is_modern_format(const std::filesystem::path& path) {
 
 Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string ext = extension_of(path);
-  if (ext == ".smd") return read_smd(path);
-  if (ext == ".qc") return read_qc(path);
+  if (ext == ".smd") {
+    SmdReadOptions smd;
+    smd.max_triangles = options.max_triangles_per_mesh;
+    smd.limit_what = "the limit of one Half-Life submodel";
+    smd.count_only = options.triangle_count != nullptr;
+    smd.triangle_count = options.triangle_count;
+    return read_smd(path, smd);
+  }
+  if (ext == ".qc") {
+    QcReadOptions qc;
+    qc.max_triangles_per_mesh = options.max_triangles_per_mesh;
+    return read_qc(path, qc);
+  }
   if (ext == ".bmp") return scene_of_image(path);
   if (ext == ".mdl") return scene_of_model(path);
   if (ext == ".glb" || ext == ".gltf") {
     GltfReadOptions gltf;
     gltf.fps = options.fps;
+    gltf.max_pixels = options.max_pixels;
     return in_half_life_units(read_gltf(path, nullptr, gltf), options);
   }
   if (is_assimp_format(ext)) {

@@ -2,7 +2,9 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -14,6 +16,12 @@ std::string extension_of(const std::filesystem::path& path);
 struct LoadOptions {
   double metres_per_unit = 0.0254; // glTF/FBX/OBJ metres -> Half-Life units (--scale)
   float fps = 30.0f;               // rate glTF/FBX animations are sampled at (--fps)
+  uint64_t max_pixels = kDefaultMaxModelPixels;
+  // Triangles one SMD mesh may have (the compiler's submodel limit when compiling; 0 = any):
+  // refused as the SMD is read, before the mesh is built.
+  size_t max_triangles_per_mesh = 0;
+  // SMD only: triangles counted into this, not kept (info needs the count, not the vertices).
+  size_t* triangle_count = nullptr; // source textures of one model in all (--max-pixels)
 };
 
 // Throws gb::Error for unreadable or malformed input and for unsupported extensions. glTF,

@@ -15,10 +15,11 @@
 namespace {
 
 int run_info(const std::string& input, bool json) {
-  gb::Scene scene = gb::cli::load_scene(input);
-  auto description = gb::cli::describe_scene(scene, input);
-  if (json)
-    std::printf("%s\n", description.dump(2).c_str());
+  auto description = gb::cli::describe_file(input);
+  if (json) // names that are not UTF-8 are written with U+FFFD, not refused
+    std::printf(
+        "%s\n",
+        description.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   else
     std::fputs(gb::cli::format_description(description).c_str(), stdout);
   return 0;
@@ -42,6 +43,10 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
       ->check(CLI::Range(8, 4096));
   app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
       ->check(CLI::Range(1, 127));
+  app->add_option("--max-pixels", request.max_megapixels,
+                  "Megapixels (2^20) all source textures of one model may hold, checked before "
+                  "decoding (64: one 8192 x 8192)")
+      ->check(CLI::Range(1, 4096));
 }
 
 } // namespace

@@ -1,5 +1,7 @@
 #include "core/error.h"
 
+#include "core/strings.h"
+
 namespace gb {
 
 std::string format_position(const SourcePosition& where) {
@@ -14,8 +16,8 @@ std::string format_position(const SourcePosition& where) {
 }
 
 Error::Error(SourcePosition where, const std::string& what)
-    : std::runtime_error(format_position(where) + ": " + what), where_(std::move(where)),
-      detail_(what) {}
+    : std::runtime_error(escape_control_characters(format_position(where) + ": " + what)),
+      where_(std::move(where)), detail_(what) {}
 
 void fail_at_line(const std::string& file, int line, int column, const std::string& what) {
   throw Error(SourcePosition{file, line, column, -1}, what);

@@ -4,7 +4,9 @@
 #include "core/strings.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
@@ -32,14 +34,19 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   temp += ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) fail_in_file(path.string(), "cannot open file for writing");
+    if (!out)
+      fail_in_file(path.string(),
+                   std::string("cannot open file for writing: ") + std::strerror(errno));
+    errno = 0;
     out.write(bytes.data(), std::streamsize(bytes.size()));
     out.flush();
     if (!out) {
+      const int reason = errno;
       out.close();
       std::error_code ignored;
       fs::remove(temp, ignored);
-      fail_in_file(path.string(), "write error");
+      fail_in_file(path.string(), std::string("write error: ") +
+                                      (reason ? std::strerror(reason) : "the stream failed"));
     }
   }
   // An existing output is first moved aside, then deleted: renaming over it makes ext4

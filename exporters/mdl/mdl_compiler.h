@@ -12,9 +12,9 @@
 namespace gb {
 
 struct CompileOptions {
-  float normal_merge_degrees = 2.0f; // -a
-  bool print_hitboxes = false;       // -h
-  bool ignore_parent_errors = false; // -i
+  float normal_merge_degrees = 2.0f;                                     // -a
+  bool print_hitboxes = false;                                           // -h
+  bool ignore_parent_errors = false;                                     // -i
   std::vector<std::pair<std::string, std::string>> texture_replacements; // -t tex [src]
   std::string source_name; // the QC or source file, for messages
 };
@@ -25,13 +25,14 @@ compiled::Model compile_model(const Scene& scene, const CompileOptions& options,
                               std::vector<std::string>* messages = nullptr);
 
 struct MdlFiles {
-  std::string main;                    // name.mdl
-  std::string textures;                // nameT.mdl, empty unless external textures
-  std::vector<std::string> groups;     // name01.mdl, name02.mdl, ...
+  std::string main;                // name.mdl
+  std::string textures;            // nameT.mdl, empty unless external textures
+  std::vector<std::string> groups; // name01.mdl, name02.mdl, ...
 };
 
 // Serialises a compiled model, byte-deterministic, 4-byte aligned, pixel data last.
-MdlFiles serialize_model(const compiled::Model& model);
+// Messages name `source_name` (the file the user gave), else the model's header name.
+MdlFiles serialize_model(const compiled::Model& model, const std::string& source_name = {});
 
 // Writes name.mdl (+ T.mdl + NN.mdl) next to `output`, each atomically, companions first.
 void write_model_files(const MdlFiles& files, const std::filesystem::path& output);

@@ -282,7 +282,7 @@ std::string write_texture_file(const compiled::Model& model) {
 
 } // namespace
 
-MdlFiles serialize_model(const compiled::Model& model) {
+static MdlFiles serialize_files(const compiled::Model& model) {
   const std::vector<compiled::SequenceGroup> groups = groups_of(model);
   check_groups(model, groups.size());
   std::vector<int32_t> animindex(model.sequences.size(), 0);
@@ -293,6 +293,18 @@ MdlFiles serialize_model(const compiled::Model& model) {
   if (model.external_textures) files.textures = write_texture_file(model);
   files.main = write_main_file(model, groups, std::move(animindex));
   return files;
+}
+
+MdlFiles serialize_model(const compiled::Model& model, const std::string& source_name) {
+  // The steps name the model by its header name (the output's, `rel.mdl` for `rel.gltf`).
+  try {
+    return serialize_files(model);
+  } catch (const Error& e) {
+    if (source_name.empty() || e.where().file != model.name) throw;
+    SourcePosition where = e.where();
+    where.file = source_name;
+    throw Error(where, e.detail());
+  }
 }
 
 } // namespace gb

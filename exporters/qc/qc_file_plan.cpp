@@ -241,6 +241,7 @@ bool is_safe_name(const std::string& name) {
 FilePlan plan_files(const Scene& scene) {
   FilePlan plan;
   plan.scene = scene;
+  plan.renames = make_names_compilable(plan.scene);
   SmdNaming naming{plan, {}, {}, {}};
   choose_smd_names(plan, naming);
   assign_smd_files(plan, naming);

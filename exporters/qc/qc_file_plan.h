@@ -22,9 +22,15 @@ struct FilePlan {
   std::vector<std::filesystem::path> animation_files; // empty when it shares a mesh's file
   // Per image: the files (relative to the QC folder) that carry it.
   std::vector<std::vector<std::filesystem::path>> image_files;
+  std::vector<std::string> renames; // names the compiler would refuse, and what they became
 };
 
 FilePlan plan_files(const Scene& scene);
+
+// Bone, sequence and texture names the compiler accepts (unique, within their fields, no
+// quotes or control bytes); returns "renamed <what> "old" to "new" ..." per change.
+// (qc_compilable_names.cpp)
+std::vector<std::string> make_names_compilable(Scene& scene);
 
 // True when `name` can be written in quotes and used as a relative path component chain.
 bool is_safe_name(const std::string& name);

@@ -135,6 +135,8 @@ void write_qc_project(const Scene& scene, const fs::path& qc_path, const QcWrite
     fail_in_file(qc_path.string(), "the scene is Y-up; convert it to Half-Life axes (Z up) first");
   check_scene(scene, qc_path);
   const qcw::FilePlan plan = qcw::plan_files(scene);
+  if (options.messages)
+    options.messages->insert(options.messages->end(), plan.renames.begin(), plan.renames.end());
   const fs::path dir = qc_path.parent_path().empty() ? fs::path(".") : qc_path.parent_path();
   std::error_code ec;
   fs::create_directories(dir / plan.cd, ec); // `..` in SMD names climbs out of it

@@ -7,11 +7,16 @@
 #include "exporters/smd/smd_writer.h"
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace gb {
 
 struct QcWriteOptions {
   SmdWriteOptions smd;
+  // Receives "renamed bone ..." for each name the compiler would refuse (replaced in the
+  // written sources); nullptr = not reported.
+  std::vector<std::string>* messages = nullptr;
 };
 
 // Writes <qc_path> and its companions into qc_path's folder (each file atomically). File names

@@ -14,6 +14,7 @@ add_library(goldbridge_import_assimp STATIC
   assimp_load.cpp
   assimp_materials.cpp
   assimp_meshes.cpp
+  fbx_ascii_check.cpp
   fbx_binary_check.cpp
   assimp_nodes.cpp
   assimp_reader.cpp

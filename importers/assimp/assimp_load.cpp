@@ -5,6 +5,7 @@
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/strings.h"
 #include "importers/assimp/fbx_binary_check.h"
 
 #include <chrono>
@@ -163,8 +164,14 @@ void check_assimp_reads_it(const std::string& bytes, const std::string& name, co
 const aiScene* load_scene(Assimp::Importer& importer, std::string bytes, const std::string& name,
                           Context& ctx) {
   bytes = utf8_from_utf16(std::move(bytes));
-  if (is_binary_fbx(bytes))
-    if (const std::string problem = binary_fbx_problem(bytes); !problem.empty()) ctx.fail(problem);
+  // Editors of the studiomdl era start text with a UTF-8 byte order mark; Assimp's OBJ parser
+  // would read it as part of the first statement.
+  if (bytes.starts_with("\xEF\xBB\xBF")) bytes.erase(0, 3);
+  const bool ascii_fbx = to_lower_ascii(fs::path(name).extension().string()) == ".fbx";
+  const std::string problem = is_binary_fbx(bytes) ? binary_fbx_problem(bytes)
+                              : ascii_fbx          ? ascii_fbx_problem(bytes)
+                                                   : std::string();
+  if (!problem.empty()) ctx.fail(problem);
   check_assimp_reads_it(bytes, name, ctx);
   const aiScene* scene = nullptr;
   try {

@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::string_view fbx_magic{"Kaydara FBX Binary  \0", 21};
 constexpr size_t header_size = 27;
-constexpr int max_depth = 256; // Assimp's parser recurses once per level
+constexpr int max_depth = kMaxFbxDepth;
 
 struct Walk {
   std::string_view bytes;

@@ -4,8 +4,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(goldbridge_import_gltf STATIC
   gltf_accessors.cpp
+  gltf_depth.cpp
   gltf_animations.cpp
   gltf_game_data.cpp
+  gltf_images.cpp
   gltf_load.cpp
   gltf_materials.cpp
   gltf_meshes.cpp

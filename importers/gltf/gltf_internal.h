@@ -5,8 +5,10 @@
 #include "importers/gltf/gltf_reader.h"
 #include "importers/gltf/tiny_gltf_include.h"
 
+#include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -20,7 +22,9 @@ struct Context {
   tinygltf::Model model;
   std::string file; // as messages name it
   std::vector<std::string> warnings;
-  std::set<std::string> warned; // keys of once-per-file warnings
+  std::set<std::string> warned;                 // keys of once-per-file warnings
+  uint64_t max_pixels = kDefaultMaxModelPixels; // GltfReadOptions::max_pixels
+  std::vector<uint8_t> image_wanted; // per image: a drawn material's base colour (decoded)
   void warn(const std::string& text) { warnings.push_back(file + ": " + text); }
   void warn_once(const std::string& key, const std::string& text) {
     if (warned.insert(key).second) warn(text);
@@ -31,6 +35,19 @@ struct Context {
 // ---- gltf_load.cpp ----
 // Parses the file (tinygltf), refuses required extensions we cannot serve.
 void load_document(const std::filesystem::path& path, Context& ctx);
+
+// ---- gltf_images.cpp ----
+// The encoded bytes of every image, by index, as the load callback kept them.
+using EncodedImages = std::map<int, std::vector<unsigned char>>;
+// Decodes the images drawn meshes' materials use (sets image_wanted), refusing the file
+// before any decoding when their headers say more than max_pixels in all.
+void decode_used_images(Context& ctx, EncodedImages& encoded);
+
+// ---- gltf_depth.cpp ----
+// Refuses JSON (of a .gltf, or a .glb's JSON chunk) nested deeper than tinygltf's recursive
+// parser can take, at the byte where the bound is crossed.
+void check_json_depth(std::string_view bytes, const Context& ctx);
+void check_json_depth(const std::filesystem::path& path, const Context& ctx);
 
 // ---- gltf_reader.cpp ----
 // Every step after loading: skeleton, materials, meshes, animations, goldbridge extras.

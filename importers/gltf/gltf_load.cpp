@@ -38,6 +38,7 @@ std::string trimmed(std::string text) {
 struct ImageFailures {
   const tinygltf::Model* model = nullptr; // as far as tinygltf has filled it
   std::vector<std::string> messages;
+  EncodedImages encoded; // decoded after parsing, only when used (gltf_images.cpp)
 };
 
 // tinygltf hands an image's buffer view to the decoder without checking that the view lies
@@ -57,11 +58,11 @@ std::string view_outside_buffer(const tinygltf::Model& model, int view) {
   return {};
 }
 
-// Decoding through tinygltf's stb loader. A PNG or JPEG whose header gives an absurd size,
-// or a PNG stb cannot decode, is damaged: the file is refused. A picture stb cannot read at
-// all (WebP, KTX2, an arithmetic-coded JPEG) only costs that texture: load_document warns.
-bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
-                int width, int height, const unsigned char* bytes, int size, void* user) {
+// A PNG or JPEG whose header gives an absurd size, or an image view outside its buffer, is
+// damaged: the file is refused. Nothing is decoded here: the bytes are kept for
+// decode_used_images, which decodes only what the model draws, within the pixel budget.
+bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                const unsigned char* bytes, int size, void* user) {
   auto* failures = static_cast<ImageFailures*>(user);
   const std::string label = "image " + std::to_string(index) + " (" + image->name + ")";
   const std::string outside = view_outside_buffer(*failures->model, image->bufferView);
@@ -71,17 +72,7 @@ bool load_image(tinygltf::Image* image, const int index, std::string* err, std::
     if (err) *err += label + ": " + damage + "\n";
     return false;
   }
-  std::string error;
-  if (tinygltf::LoadImageData(image, index, &error, warn, width, height, bytes, size, nullptr))
-    return true;
-  const std::optional<PictureHeader> header = read_picture_header(data);
-  if (header && std::string_view(header->format) == "PNG") {
-    if (err) *err += label + ": the PNG cannot be decoded (damaged): " + trimmed(error) + "\n";
-    return false;
-  }
-  failures->messages.push_back(label + " could not be decoded: " + error);
-  image->image.clear();
-  image->width = image->height = 0;
+  failures->encoded[index].assign(data.begin(), data.end());
   return true;
 }
 
@@ -112,9 +103,10 @@ void report_load(const Context& ctx, bool ok, std::string error) {
     ctx.fail(error.empty() ? "tinygltf could not read the file" : trimmed(error));
 }
 
-void finish_load(Context& ctx, const std::string& warning, const ImageFailures& failures) {
+void finish_load(Context& ctx, const std::string& warning, ImageFailures& failures) {
   if (!warning.empty()) ctx.warn(trimmed(warning));
   for (const std::string& message : failures.messages) ctx.warn(message);
+  decode_used_images(ctx, failures.encoded);
 }
 
 } // namespace
@@ -124,8 +116,9 @@ void Context::fail(const std::string& what) const {
 }
 
 void load_document(const std::filesystem::path& path, Context& ctx) {
+  check_json_depth(path, ctx);
   tinygltf::TinyGLTF loader;
-  ImageFailures failures{&ctx.model, {}};
+  ImageFailures failures{&ctx.model, {}, {}};
   loader.SetImageLoader(&load_image, &failures);
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   // Set through the library, not left to the header's inline default: in the clang
@@ -143,8 +136,10 @@ void load_document(const std::filesystem::path& path, Context& ctx) {
 
 static void load_document_from_memory(std::span<const uint8_t> bytes, Context& ctx) {
   if (bytes.size() > UINT32_MAX) ctx.fail("larger than 4 GiB");
+  check_json_depth(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                   ctx);
   tinygltf::TinyGLTF loader;
-  ImageFailures failures{&ctx.model, {}};
+  ImageFailures failures{&ctx.model, {}, {}};
   loader.SetImageLoader(&load_image, &failures);
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   loader.SetFsCallbacks({&no_file_exists, &no_expansion, &no_file_read, &no_file_write, nullptr});
@@ -167,6 +162,7 @@ Scene parse_gltf(std::span<const uint8_t> bytes, const std::string& name,
                  std::vector<std::string>* warnings, const GltfReadOptions& options) {
   gltf_in::Context ctx;
   ctx.file = name;
+  ctx.max_pixels = options.max_pixels;
   gltf_in::load_document_from_memory(bytes, ctx);
   return gltf_in::scene_of_document(ctx, warnings, options);
 }

@@ -109,6 +109,10 @@ std::string material_name(const tinygltf::Material& m, size_t index) {
 MaterialTable read_materials(Context& ctx, Scene& scene) {
   std::vector<int> scene_image;
   for (size_t i = 0; i < ctx.model.images.size(); ++i) {
+    if (i >= ctx.image_wanted.size() || !ctx.image_wanted[i]) { // never decoded: nothing uses it
+      scene_image.push_back(-1);
+      continue;
+    }
     Image image = convert_image(ctx, ctx.model.images[i], i);
     scene_image.push_back(image.pixels.empty() ? -1 : int(scene.images.size()));
     if (!image.pixels.empty()) scene.images.push_back(std::move(image));

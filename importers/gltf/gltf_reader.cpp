@@ -30,6 +30,7 @@ Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* war
                 const GltfReadOptions& options) {
   gltf_in::Context ctx;
   ctx.file = path.string();
+  ctx.max_pixels = options.max_pixels;
   gltf_in::load_document(path, ctx);
   return gltf_in::scene_of_document(ctx, warnings, options);
 }

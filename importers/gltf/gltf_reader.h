@@ -29,6 +29,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -40,6 +41,9 @@ namespace gb {
 
 struct GltfReadOptions {
   float fps = 30.0f; // sampling rate of animations without goldbridge extras
+  // Pixels the images the model's materials use may hold together (checked from the image
+  // headers before decoding); images no material of a drawn mesh uses are never decoded.
+  uint64_t max_pixels = kDefaultMaxModelPixels;
 };
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,

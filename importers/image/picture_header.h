@@ -15,6 +15,10 @@ namespace gb {
 // one is a damaged header, not a texture: GoldSrc textures are resized to 512 at most.
 constexpr int kMaxSourceImageSide = 16384;
 
+// The pixels all images of one model may hold together before any is decoded (the default of
+// --max-pixels): 64 megapixels of 2^20, so that one legal 8192 x 8192 texture fits exactly.
+constexpr uint64_t kDefaultMaxModelPixels = uint64_t(64) << 20;
+
 struct PictureHeader {
   const char* format = ""; // "PNG" or "JPEG"
   uint32_t width = 0;

@@ -157,17 +157,30 @@ void add_geometry(const compiled::Model& model, Scene& scene) {
 
 } // namespace mdl_scene
 
-Scene mdl_to_scene(const compiled::Model& model) {
+Scene mdl_to_scene(const compiled::Model& model, const std::string& file_name) {
   Scene scene;
-  mdl_scene::add_geometry(model, scene);
-  mdl_scene::add_game_data(model, scene);
+  // The steps name the model by its header name (`headcrab.mdl` inside `hc_amp.mdl`); the
+  // user knows the file they gave, so messages name that.
+  try {
+    mdl_scene::add_geometry(model, scene);
+    mdl_scene::add_game_data(model, scene);
+  } catch (const Error& e) {
+    if (file_name.empty() || e.where().file != model.name) throw;
+    SourcePosition where = e.where();
+    where.file = file_name;
+    throw Error(where, e.detail());
+  }
+  if (!file_name.empty())
+    for (std::string& warning : scene.warnings)
+      if (warning.starts_with(model.name + ": "))
+        warning = file_name + warning.substr(model.name.size());
   return scene;
 }
 
-Scene mdl_to_scene(compiled::Model&& model) {
+Scene mdl_to_scene(compiled::Model&& model, const std::string& file_name) {
   std::vector<std::vector<uint8_t>> pixels;
   for (compiled::Texture& t : model.textures) pixels.push_back(std::move(t.pixels));
-  Scene scene = mdl_to_scene(std::as_const(model));
+  Scene scene = mdl_to_scene(std::as_const(model), file_name);
   // add_materials made image i of texture i, the only images there are.
   for (size_t i = 0; i < pixels.size(); ++i) scene.images[i].pixels = std::move(pixels[i]);
   return scene;

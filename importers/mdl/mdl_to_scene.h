@@ -11,9 +11,10 @@
 
 namespace gb {
 
-Scene mdl_to_scene(const compiled::Model& model);
+// `file_name`: the file the model was read from, named by messages (else the header's name).
+Scene mdl_to_scene(const compiled::Model& model, const std::string& file_name = {});
 // The same for a model that is not needed afterwards (read_mdl's result): its texture pixels,
 // the largest part of most models, are moved into the images instead of copied.
-Scene mdl_to_scene(compiled::Model&& model);
+Scene mdl_to_scene(compiled::Model&& model, const std::string& file_name = {});
 
 } // namespace gb

@@ -18,8 +18,10 @@ struct Cursor {
     return pos + ahead < text.size() ? static_cast<unsigned char>(text[pos + ahead]) : 0;
   }
   int column() const { return int(pos - line_start) + 1; }
+  // A line ends at LF, at CRLF, or at a CR alone (old Mac editors).
+  bool at_line_end() const { return peek() == '\n' || (peek() == '\r' && peek(1) != '\n'); }
   void advance() {
-    if (text[pos] == '\n') {
+    if (at_line_end()) {
       ++line;
       line_start = pos + 1;
     }
@@ -35,7 +37,7 @@ bool is_brace(unsigned char c) {
 }
 
 void skip_to_line_end(Cursor& c) {
-  while (!c.at_end() && c.peek() != '\n') c.advance();
+  while (!c.at_end() && c.peek() != '\n' && c.peek() != '\r') c.advance();
 }
 
 // Skips a /* */ comment; an unterminated one runs to the end of the file (with a warning),

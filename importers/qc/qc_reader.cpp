@@ -85,6 +85,7 @@ int use_material(ReaderState& state, const std::string& name, const MaterialOrig
 
 static void run_command(ReaderState& state, QcTokenizer& in, const QcToken& command) {
   std::string name = to_lower_ascii(command.text);
+  if (name == "$body" || name == "$bodygroup" || name == "$model") state.any_body_command = true;
   if (name == "$body") return read_body(state, in);
   if (name == "$bodygroup") return read_bodygroup(state, in);
   if (name == "$sequence") return read_sequence(state, in);
@@ -115,6 +116,8 @@ Scene read_qc(const fs::path& qc_path, const QcReadOptions& options) {
   std::vector<std::string> warnings;
   QcTokenizer in(*state.files, qc_path, state.qc_dir, &warnings);
   qc::run_commands(state, in);
+  if (!state.any_body_command)
+    fail_in_file(qc_path.string(), "no $body, $model or $bodygroup: the QC describes no model");
   qc::finish_meshes(state);
   qc::finish_animations(state);
   if (options.load_textures) qc::load_textures(state);

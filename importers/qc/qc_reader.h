@@ -17,6 +17,9 @@ struct QcReadOptions {
   // studiomdl -i: a bone whose parent differs between SMDs keeps its first parent (warning)
   // instead of failing with "illegal parent bone replacement".
   bool ignore_parent_errors = false;
+  // A reference SMD with more triangles is refused at the triangle that breaks the limit
+  // (the compiler's limit of one submodel, given by compile); 0 = no limit (info).
+  size_t max_triangles_per_mesh = 0;
 };
 
 // Throws gb::Error("file:line:column: what") for malformed QC, a missing SMD/BMP/include, an

@@ -52,6 +52,9 @@ struct ReaderState {
   // A QC fragment applied to a converted model (qc_fragment.h): animations and textures are
   // the model's own, found by name; nothing is loaded from SMD or BMP files.
   bool fragment = false;
+  // A $body, $model or $bodygroup was read: without one a QC describes no model (an empty
+  // file, random bytes or a file that is not a QC would otherwise compile to 0 bones).
+  bool any_body_command = false;
 };
 
 SourcePosition position_of(const QcToken& token);

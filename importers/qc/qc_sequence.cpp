@@ -13,6 +13,8 @@ namespace gb::qc {
 
 namespace {
 
+constexpr int kMaxBlockDepth = 256; // the bound every nested reader has (JSON, FBX)
+
 class SequenceReader {
 public:
   SequenceReader(ReaderState& state, QcTokenizer& in) : state_(state), in_(in) {}
@@ -109,7 +111,12 @@ private:
   void option(const QcToken& token) {
     const std::string word = to_lower_ascii(token.text);
     if (word == "{") {
-      ++depth_;
+      // Options nest no deeper than one block; the bound keeps a hostile file's millions of
+      // `{` from being read as one endless sequence.
+      if (++depth_ > kMaxBlockDepth)
+        fail_at_line(token.file, token.line, token.column,
+                     "$sequence blocks nested deeper than " + std::to_string(kMaxBlockDepth) +
+                         " levels");
       opened_ = true;
     } else if (word == "}") {
       if (depth_ == 0)

@@ -30,8 +30,17 @@ fs::path resolve_smd(ReaderState& state, const QcToken& name) {
   return *found;
 }
 
-Scene parse_file(ReaderState& state, const fs::path& path) {
-  Scene smd = parse_smd(state.files->read(path), path.string());
+// A reference SMD is one submodel: the compiler's triangle limit applies as it is read. The
+// triangles of an animation SMD are never used: counted, not kept.
+Scene parse_file(ReaderState& state, const fs::path& path, bool reference) {
+  SmdReadOptions options;
+  if (reference) {
+    options.max_triangles = state.options.max_triangles_per_mesh;
+    options.limit_what = "the limit of one Half-Life submodel";
+  } else {
+    options.count_only = true;
+  }
+  Scene smd = parse_smd(state.files->read(path), path.string(), options);
   for (auto& warning : smd.warnings) state.scene.warnings.push_back(std::move(warning));
   return smd;
 }
@@ -99,7 +108,7 @@ int load_mesh(ReaderState& state, const QcToken& name) {
   const fs::path path = resolve_smd(state, name);
   const std::string key = path.lexically_normal().string();
   if (auto it = state.mesh_by_path.find(key); it != state.mesh_by_path.end()) return it->second;
-  const Scene smd = parse_file(state, path);
+  const Scene smd = parse_file(state, path, true);
   const SourcePosition where = position_of(name);
   const std::vector<int> bones = merge_bones(state, smd, where, path.string());
 
@@ -152,7 +161,7 @@ int load_animation(ReaderState& state, const QcToken& name) {
   if (auto it = state.animation_by_path.find(key); it != state.animation_by_path.end())
     return it->second;
   LoadedAnimation loaded;
-  loaded.smd = parse_file(state, path);
+  loaded.smd = parse_file(state, path, false);
   loaded.where = position_of(name);
   loaded.file = path.string();
   Animation placeholder; // filled by finish_animations once the bone table is final

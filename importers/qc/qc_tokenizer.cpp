@@ -10,6 +10,7 @@ namespace fs = std::filesystem;
 
 struct QcTokenizer::Frame {
   fs::path path; // as found, used for the cycle check
+  std::string display;
   std::vector<QcToken> tokens;
   size_t next = 0;
 };
@@ -25,7 +26,17 @@ QcTokenizer::~QcTokenizer() = default;
 void QcTokenizer::push_file(const fs::path& path, const std::string& display) {
   auto frame = std::make_unique<Frame>();
   frame->path = path.lexically_normal();
-  frame->tokens = lex_qc(files_.read(path), display, warnings_);
+  frame->display = display;
+  std::string text = files_.read(path);
+  total_text_ += text.size();
+  if (total_text_ > kMaxTotalText && !stack_.empty())
+    fail_at_line(last_include_.file, last_include_.line, last_include_.column,
+                 "more than " + std::to_string(kMaxTotalText >> 20) +
+                     " MiB of QC text in all, with includes (" + include_chain(display) + ")");
+  if (const std::string problem = text_encoding_problem(text); !problem.empty())
+    fail_in_file(display, problem);
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3); // a UTF-8 byte order mark
+  frame->tokens = lex_qc(text, display, warnings_);
   // The first token of an included file starts a line of its own.
   if (!frame->tokens.empty()) frame->tokens.front().first_on_line = true;
   stack_.push_back(std::move(frame));
@@ -54,7 +65,19 @@ void QcTokenizer::open_include(const QcToken& command) {
   if (int(stack_.size()) > kMaxIncludeDepth)
     fail_at_line(name.file, name.line, name.column,
                  "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " levels");
+  if (++included_files_ > kMaxIncludedFiles)
+    fail_at_line(name.file, name.line, name.column,
+                 "more than " + std::to_string(kMaxIncludedFiles) + " included files in all (" +
+                     include_chain(found->string()) + ")");
+  last_include_ = name;
   push_file(*found, found->string());
+}
+
+// "include chain: main.qc > a.qci > b.qci", from the main file to `next`.
+std::string QcTokenizer::include_chain(const std::string& next) const {
+  std::string chain = "include chain: ";
+  for (const auto& frame : stack_) chain += frame->display + " > ";
+  return chain + next;
 }
 
 const QcToken* QcTokenizer::peek_raw() {

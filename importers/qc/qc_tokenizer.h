@@ -50,12 +50,17 @@ public:
   const QcToken& last() const { return last_; }
 
   static constexpr int kMaxIncludeDepth = 16;
+  // Totals over the whole QC: includes that each include many others multiply (20 x 20 x ...
+  // six levels deep ran for minutes). Real sources include a handful of files.
+  static constexpr int kMaxIncludedFiles = 1000;
+  static constexpr size_t kMaxTotalText = size_t(64) << 20; // bytes of QC text, includes too
 
 private:
   struct Frame;
   const QcToken* peek_raw();
   void push_file(const std::filesystem::path& path, const std::string& display);
   void open_include(const QcToken& command);
+  std::string include_chain(const std::string& next) const;
 
   const FileSource& files_;
   std::filesystem::path include_base_;
@@ -63,6 +68,9 @@ private:
   std::vector<std::unique_ptr<Frame>> stack_;
   QcToken last_;
   bool any_returned_ = false;
+  int included_files_ = 0;
+  size_t total_text_ = 0;
+  QcToken last_include_; // the file name of the $include being opened
 };
 
 } // namespace gb

@@ -4,6 +4,7 @@
 #include "importers/smd/smd_sections.h"
 
 #include "core/files.h"
+#include "core/strings.h"
 
 namespace gb {
 
@@ -65,10 +66,12 @@ smd::Line smd::next_line_or_fail(ParseContext& context, const char* what) {
   return line;
 }
 
-Scene parse_smd(std::string_view text, const std::string& file_name) {
+Scene parse_smd(std::string_view text, const std::string& file_name,
+                const SmdReadOptions& options) {
+  text = without_utf8_bom(text); // written by editors of the studiomdl era
   Scene scene;
   smd::LineCursor lines(text);
-  smd::ParseContext context{lines, file_name, scene};
+  smd::ParseContext context{lines, file_name, scene, options};
   read_version(context);
 
   bool have_nodes = false;
@@ -110,12 +113,14 @@ Scene parse_smd(std::string_view text, const std::string& file_name) {
     scene.warnings.push_back(file_name + ": no 'skeleton' block; every bone rests at position 0 "
                                          "rotation 0");
   smd::apply_skeleton(skeleton, file_name, name, scene);
-  if (!triangles.empty()) scene.meshes.push_back(make_mesh(std::move(triangles), name, scene));
+  if (options.triangle_count) *options.triangle_count = context.triangles_read;
+  if (context.triangles_read > 0)
+    scene.meshes.push_back(make_mesh(std::move(triangles), name, scene));
   return scene;
 }
 
-Scene read_smd(const std::filesystem::path& path) {
-  return parse_smd(read_file(path), path.string());
+Scene read_smd(const std::filesystem::path& path, const SmdReadOptions& options) {
+  return parse_smd(read_file(path), path.string(), options);
 }
 
 } // namespace gb

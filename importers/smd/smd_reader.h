@@ -27,7 +27,20 @@ namespace gb {
 // bone names; Source's `vertexanimation` block is skipped with a warning. Bone indices in
 // `nodes` must count up from 0; unknown top-level keywords are errors.
 // Throws gb::Error("file:line:column: what was expected") on malformed input.
-Scene parse_smd(std::string_view text, const std::string& file_name);
-Scene read_smd(const std::filesystem::path& path);
+struct SmdReadOptions {
+  // Refused at the first triangle past this many (0: no limit), `limit_what` saying whose
+  // limit it is: the compiler's limits are known before the mesh is built, so a file of
+  // millions of triangles fails at its 20,001st instead of after gigabytes.
+  size_t max_triangles = 0;
+  std::string limit_what;
+  // Triangles are read and checked but not kept (the mesh has none); `triangle_count`, when
+  // given, receives how many there were (info prints the count, not the vertices).
+  bool count_only = false;
+  size_t* triangle_count = nullptr;
+};
+
+Scene parse_smd(std::string_view text, const std::string& file_name,
+                const SmdReadOptions& options = {});
+Scene read_smd(const std::filesystem::path& path, const SmdReadOptions& options = {});
 
 } // namespace gb

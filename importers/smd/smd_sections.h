@@ -3,6 +3,7 @@
 #pragma once
 
 #include "importers/smd/smd_lexer.h"
+#include "importers/smd/smd_reader.h"
 
 #include "core/scene.h"
 
@@ -16,6 +17,8 @@ struct ParseContext {
   LineCursor& lines;
   const std::string& file;
   Scene& scene;
+  const SmdReadOptions& options;
+  size_t triangles_read = 0; // kept or not (SmdReadOptions::count_only)
 };
 
 // One `time` line and the pose lines after it: entries [first_entry, next block's first_entry).

@@ -112,7 +112,13 @@ void read_triangles(ParseContext& context, std::vector<Triangle>& triangles) {
       continue;
     }
     triangle.material = material_index(context.scene, name, last_material);
-    triangles.push_back(std::move(triangle));
+    const size_t limit = context.options.max_triangles;
+    if (limit > 0 && ++context.triangles_read > limit)
+      fail_at_line(context.file, line.number, 1,
+                   "more than " + std::to_string(limit) + " triangles, " +
+                       context.options.limit_what);
+    if (limit == 0) ++context.triangles_read;
+    if (!context.options.count_only) triangles.push_back(std::move(triangle));
   }
 }
 

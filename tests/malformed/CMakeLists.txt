@@ -15,3 +15,16 @@ gb_add_test(NAME test_malformed
     smd_malformed_test.cpp
   LIBS goldbridge_import_gltf goldbridge_mdl_format nlohmann_json::nlohmann_json)
 add_dependencies(test_malformed goldbridge)
+
+# Issue #12, hostile and odd inputs round two: nesting, text encodings and names, budgets.
+find_package(ZLIB REQUIRED)
+gb_add_test(NAME test_malformed_text
+  SOURCES
+    malformed_support.cpp
+    mdl_damage.cpp
+    budget_malformed_test.cpp
+    depth_malformed_test.cpp
+    names_malformed_test.cpp
+    text_malformed_test.cpp
+  LIBS goldbridge_mdl_format nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(test_malformed_text goldbridge)
