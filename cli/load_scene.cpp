@@ -78,6 +78,7 @@ Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) 
   if (is_assimp_format(ext)) {
     AssimpReadOptions assimp;
     assimp.fps = options.fps;
+    assimp.max_pixels = options.max_pixels;
     return in_half_life_units(read_assimp(path, nullptr, assimp), options);
   }
   fail_in_file(path.string(),

@@ -36,10 +36,8 @@ std::string escape_control_characters(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte != 0x7F && c != '\\') {
+    if (byte >= 0x20 && byte != 0x7F) {
       out += c;
-    } else if (c == '\\') {
-      out += "\\\\";
     } else if (c == '\n') {
       out += "\\n";
     } else if (c == '\r') {

@@ -12,8 +12,9 @@ bool starts_with_ignore_case(std::string_view text, std::string_view prefix);
 bool contains_ignore_case(std::string_view text, std::string_view needle);
 
 // `text` with every control character (below 0x20, and 0x7F) written as an escape (`\n`, `\t`,
-// `\r`, `\e`, `\xHH`) and backslashes doubled: a file or bone name holding a newline or a
-// terminal escape sequence then cannot fake or hide lines of output. Used wherever a message
+// `\r`, `\e`, `\xHH`): a file or bone name holding a newline or a terminal escape sequence
+// then cannot fake or hide lines of output. Backslashes stay as they are (Windows paths in
+// QCs read as written); escape_bytes is the exact, unambiguous form. Used wherever a message
 // is formed (gb::Error) or printed (warnings, batch progress).
 std::string escape_control_characters(std::string_view text);
 

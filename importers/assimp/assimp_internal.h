@@ -26,6 +26,8 @@ struct Context {
   bool external_files = false;  // .mtl and texture files may be looked up in `folder`
   std::vector<std::string> warnings;
   std::set<std::string> warned; // keys of once-per-file warnings
+  uint64_t max_pixels = 0;      // AssimpReadOptions::max_pixels
+  uint64_t texture_pixels = 0;  // what the textures decoded so far hold
   void warn(const std::string& text);
   // Only the first warning of each `key` is kept.
   void warn_once(const std::string& key, const std::string& text);

@@ -6,6 +6,7 @@
 #include "core/files.h"
 #include "core/strings.h"
 #include "importers/image/image_reader.h"
+#include "importers/image/picture_header.h"
 
 #include <optional>
 
@@ -86,6 +87,32 @@ std::optional<fs::path> texture_file(const Context& ctx, const std::string& path
   return std::nullopt;
 }
 
+// Adds the pixels `path`'s image says it has (from the header, before decoding) to the
+// model's total, refusing the file when the total passes the budget. Pictures without a
+// header we read (TGA, BMP...) are counted once decoded.
+void count_pixels(Context& ctx, const std::string& path, uint64_t width, uint64_t height) {
+  ctx.texture_pixels += width * height;
+  if (ctx.max_pixels > 0 && ctx.texture_pixels > ctx.max_pixels)
+    ctx.fail("texture '" + path + "': " + std::to_string(width) + " x " + std::to_string(height) +
+             " pixels; the textures the model uses would hold " +
+             std::to_string(ctx.texture_pixels) + " pixels, more than the budget of " +
+             std::to_string(ctx.max_pixels >> 20) + " megapixels (--max-pixels)");
+}
+
+std::optional<PictureHeader> header_of(const aiTexture* embedded,
+                                       const std::optional<fs::path>& file) {
+  if (embedded && embedded->mHeight == 0)
+    return read_picture_header(
+        {reinterpret_cast<const uint8_t*>(embedded->pcData), embedded->mWidth});
+  if (embedded) return PictureHeader{"raw", embedded->mWidth, embedded->mHeight, 0};
+  try {
+    const std::string bytes = read_file(*file);
+    return read_picture_header({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()});
+  } catch (const Error&) {
+    return std::nullopt; // read_image names the problem
+  }
+}
+
 int load_image(Context& ctx, const aiScene& scene, const std::string& path, ImageCache& cache,
                Scene& out) {
   const auto [embedded, index] = scene.GetEmbeddedTextureAndIndex(path.c_str());
@@ -96,6 +123,8 @@ int load_image(Context& ctx, const aiScene& scene, const std::string& path, Imag
     return -1;
   }
   if (const auto found = cache.find(key); found != cache.end()) return found->second;
+  const std::optional<PictureHeader> header = header_of(embedded, file);
+  if (header) count_pixels(ctx, path, header->width, header->height);
   int image = -1;
   try {
     out.images.push_back(embedded ? embedded_image(*embedded, index) : read_image(*file));
@@ -105,6 +134,8 @@ int load_image(Context& ctx, const aiScene& scene, const std::string& path, Imag
              "); the material keeps its "
              "diffuse colour");
   }
+  if (!header && image >= 0)
+    count_pixels(ctx, path, uint64_t(out.images.back().width), uint64_t(out.images.back().height));
   cache.emplace(key, image);
   return image;
 }

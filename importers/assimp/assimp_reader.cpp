@@ -8,6 +8,7 @@ namespace {
 
 Scene read_document(std::string bytes, const std::string& name, assimp_in::Context& ctx,
                     std::vector<std::string>* warnings, const AssimpReadOptions& options) {
+  ctx.max_pixels = options.max_pixels;
   Assimp::Importer importer;
   const aiScene& source = *assimp_in::load_scene(importer, std::move(bytes), name, ctx);
   Scene scene;

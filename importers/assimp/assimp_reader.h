@@ -38,6 +38,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -49,6 +50,9 @@ namespace gb {
 
 struct AssimpReadOptions {
   float fps = 30.0f; // rate animations are sampled at
+  // Pixels the textures the model's materials use may hold together, checked from each
+  // image's header before it is decoded (as for glTF).
+  uint64_t max_pixels = kDefaultMaxModelPixels;
 };
 
 // Warnings ("file: text") go to `warnings` when given, else to scene.warnings.

@@ -219,6 +219,23 @@ TEST(MalformedBudget, ALegal8192TextureStillConverts) {
   EXPECT_TRUE(fs::exists(dir / "large.mdl"));
 }
 
+TEST(MalformedBudget, ObjTextureOverTheBudget) {
+  // The prop's texture replaced by a 16000 x 16000 PNG: refused before it is decoded.
+  const CaseDirs dirs = case_dirs("budget/obj");
+  for (const char* name : {"prop.obj", "prop.mtl"})
+    write_bytes(dirs.in / name, gb::read_file(source_dir() / "fixtures/blender" / name));
+  write_bytes(dirs.in / "prop_wood.png", one_colour_png(16000, 16000));
+  const fs::path input = dirs.in / "prop.obj";
+  expect_clean_failure(
+      {"huge obj texture",
+       "convert " + quoted(input.string()) + " " + quoted((dirs.out / "prop.mdl").string()),
+       input.string(), Position::kNone, dirs.out});
+  const RunResult run =
+      run_cli("convert " + quoted(input.string()) + " " + quoted((dirs.out / "prop.mdl").string()));
+  EXPECT_NE(run.output.find("16000 x 16000 pixels"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--max-pixels"), std::string::npos) << run.output;
+}
+
 // The crate's reference SMD with its triangles repeated until there are `count`.
 std::string smd_with_triangles(size_t count) {
   const std::string smd = gb::read_file(source_dir() / "fixtures/crate/crate_ref.smd");

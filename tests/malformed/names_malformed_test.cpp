@@ -10,6 +10,7 @@
 #include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <cstring>
@@ -63,6 +64,37 @@ TEST(MalformedNames, DamagedModelsAreNamedByTheirFileNotTheirHeader) {
   }
   EXPECT_GT(failures, 0);
   fs::remove_all(dirs.out);
+}
+
+void put32(std::string& out, uint32_t value) {
+  out.append(reinterpret_cast<const char*>(&value), 4);
+}
+
+TEST(MalformedNames, ConvertErrorsNameTheInputNotTheOutput) {
+  // The character with every node name 47 bytes long: the compiler refuses the bone names, and
+  // the message must name rel.glb, which the user gave, not rel.mdl, which was being written.
+  const std::string glb = gb::read_file(source_dir() / "fixtures/blender/character.glb");
+  uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, 4);
+  nlohmann::json document = nlohmann::json::parse(glb.substr(20, length));
+  for (auto& node : document["nodes"])
+    if (node.contains("name"))
+      node["name"] = node["name"].get<std::string>() + std::string(40, 'x');
+  std::string text = document.dump();
+  text.append((4 - text.size() % 4) % 4, ' ');
+  const std::string rest = glb.substr(20 + length);
+  std::string out = "glTF";
+  put32(out, 2);
+  put32(out, uint32_t(20 + text.size() + rest.size()));
+  put32(out, uint32_t(text.size()));
+  const CaseDirs dirs = case_dirs("names/rel");
+  const fs::path input = dirs.in / "rel.glb";
+  write_bytes(input, out + "JSON" + text + rest);
+  const RunResult run =
+      run_cli("convert " + quoted(input.string()) + " " + quoted((dirs.out / "rel.mdl").string()));
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("rel.glb: bone name"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("rel.mdl:"), std::string::npos) << run.output;
 }
 
 TEST(MalformedNames, WriteErrorsSayWhy) {
