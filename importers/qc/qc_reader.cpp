@@ -86,10 +86,13 @@ int use_material(ReaderState& state, const std::string& name, const MaterialOrig
 static void run_command(ReaderState& state, QcTokenizer& in, const QcToken& command) {
   std::string name = to_lower_ascii(command.text);
   if (name == "$body" || name == "$bodygroup" || name == "$model") state.any_body_command = true;
+  const bool known_before = state.any_known_command;
+  state.any_known_command = true;
   if (name == "$body") return read_body(state, in);
   if (name == "$bodygroup") return read_bodygroup(state, in);
   if (name == "$sequence") return read_sequence(state, in);
   if (read_simple_command(state, in, command)) return;
+  state.any_known_command = known_before;
   warn(state, command, "unknown command " + command.text);
   in.skip_line();
 }
@@ -116,8 +119,9 @@ Scene read_qc(const fs::path& qc_path, const QcReadOptions& options) {
   std::vector<std::string> warnings;
   QcTokenizer in(*state.files, qc_path, state.qc_dir, &warnings);
   qc::run_commands(state, in);
-  if (!state.any_body_command)
-    fail_in_file(qc_path.string(), "no $body, $model or $bodygroup: the QC describes no model");
+  if (!state.any_body_command && !state.any_known_command)
+    fail_in_file(qc_path.string(), "no $body, $model or $bodygroup and no other QC command: the "
+                                   "file describes no model (is it a QC?)");
   qc::finish_meshes(state);
   qc::finish_animations(state);
   if (options.load_textures) qc::load_textures(state);

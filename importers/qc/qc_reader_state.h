@@ -52,9 +52,12 @@ struct ReaderState {
   // A QC fragment applied to a converted model (qc_fragment.h): animations and textures are
   // the model's own, found by name; nothing is loaded from SMD or BMP files.
   bool fragment = false;
-  // A $body, $model or $bodygroup was read: without one a QC describes no model (an empty
-  // file, random bytes or a file that is not a QC would otherwise compile to 0 bones).
+  // A $body, $model or $bodygroup was read, or any other command goldbridge knows. A QC with
+  // neither (an empty file, text that is not a QC) describes no model: it used to compile to
+  // a model of 0 bones. Known commands alone are a model: a texture-only or animation-only
+  // model (ns/null.mdl) decompiles to a QC without bodies, which must compile back.
   bool any_body_command = false;
+  bool any_known_command = false;
 };
 
 SourcePosition position_of(const QcToken& token);

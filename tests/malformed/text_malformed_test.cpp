@@ -60,8 +60,8 @@ void expect_qc_refused(const std::string& label, const std::string& bytes, Posit
 
 TEST(MalformedText, QcThatDescribesNoModel) {
   expect_qc_refused("empty", "", Position::kNone, "no $body, $model or $bodygroup");
-  expect_qc_refused("comments_only", "// nothing here\n$modelname \"x.mdl\"\n", Position::kNone,
-                    "no $body, $model or $bodygroup");
+  expect_qc_refused("comments_only", "// nothing here\nversion 1\nnodes\n$notacommand 1\n",
+                    Position::kNone, "no $body, $model or $bodygroup");
 }
 
 TEST(MalformedText, QcThatIsNotText) {
