@@ -148,16 +148,10 @@ std::string text_encoding_problem(std::string_view bytes) {
       (nul_even == 0 || nul_odd == 0))
     return "byte " + std::to_string(nul_odd ? 1 : 0) +
            ": UTF-16 text (a NUL byte beside every character); save it as UTF-8 or ASCII";
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    const auto byte = static_cast<unsigned char>(bytes[i]);
-    const bool text_control = byte == '\t' || byte == '\n' || byte == '\r' || byte == '\f' ||
-                              byte == '\v' || byte == 0x1A; // DOS end-of-file mark
-    if (byte < 0x20 && !text_control) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02X", unsigned(byte));
-      return "byte " + std::to_string(i) + ": binary data, not text (a " + hex + " byte)";
-    }
-  }
+  // A NUL is binary, as git and grep decide; other control bytes read as blanks (studiomdl).
+  const size_t nul = bytes.find('\0');
+  if (nul != std::string_view::npos)
+    return "byte " + std::to_string(nul) + ": binary data, not text (a 0x00 byte)";
   return {};
 }
 

@@ -31,7 +31,7 @@ std::string_view without_utf8_bom(std::string_view text);
 
 // Empty when `bytes` can be text in an 8-bit encoding (ASCII, UTF-8, Latin-1); else why not,
 // "byte N: ..." naming where: UTF-16 (by its byte order mark, or by NUL bytes at every other
-// position) or binary data (a NUL or other control byte no text file holds).
+// position) or binary data (a NUL byte, which no text file holds).
 std::string text_encoding_problem(std::string_view bytes);
 
 } // namespace gb
