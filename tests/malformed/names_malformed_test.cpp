@@ -97,6 +97,28 @@ TEST(MalformedNames, ConvertErrorsNameTheInputNotTheOutput) {
   EXPECT_EQ(run.output.find("rel.mdl:"), std::string::npos) << run.output;
 }
 
+TEST(MalformedNames, TooManyPosesNameTheFileNotTheHeader) {
+  // The issue's own case: headcrab.mdl with every sequence at 65536 frames, saved as
+  // hc_amp.mdl: "43712512 bone poses" was reported for "headcrab.mdl", the header's name.
+  GB_REQUIRE_CORPUS(corpus);
+  std::string mdl = gb::read_file(corpus / "reference-mdl/headcrab.mdl");
+  gb::mdl::Header header;
+  std::memcpy(&header, mdl.data(), sizeof header);
+  for (int s = 0; s < header.numseq; ++s) {
+    const size_t at = size_t(header.seqindex) + size_t(s) * sizeof(gb::mdl::SequenceDesc) +
+                      offsetof(gb::mdl::SequenceDesc, numframes);
+    const int32_t frames = 65536;
+    std::memcpy(mdl.data() + at, &frames, 4);
+  }
+  const CaseDirs dirs = case_dirs("names/hc_amp");
+  const fs::path input = dirs.in / "hc_amp.mdl";
+  write_bytes(input, mdl);
+  expect_info_and_convert_fail("hc_amp", input, "hc_amp.glb", Position::kNone, dirs.out);
+  const RunResult run = run_cli("info " + quoted(input.string()));
+  EXPECT_NE(run.output.find("hc_amp.mdl: 43712512 bone poses"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("headcrab.mdl"), std::string::npos) << run.output;
+}
+
 TEST(MalformedNames, WriteErrorsSayWhy) {
   const CaseDirs dirs = case_dirs("names/write_error");
   const std::string qc = quoted((source_dir() / "fixtures/crate/crate.qc").string());
