@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/linear_movement.h"
+#include "core/strings.h"
 #include "core/to_goldsrc/prepare.h"
 #include "exporters/gltf/gltf_writer.h"
 #include "exporters/mdl/fit_animation.h"
@@ -12,6 +13,7 @@
 #include "exporters/qc/qc_writer.h"
 #include "importers/bmp/bmp_reader.h"
 #include "importers/image/image_reader.h"
+#include "formats/mdl/mdl_layout.h"
 #include "importers/qc/qc_fragment.h"
 
 #include <algorithm>
@@ -23,14 +25,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_qc_output(Scene scene, const fs::path& qc, bool lossless) {
+// Renamings go to `messages` as "<input>: renamed ...", or are printed when it is nullptr.
+void write_qc_output(Scene scene, const fs::path& qc, bool lossless, const fs::path& input,
+                     std::vector<std::string>* messages) {
   // Compiled walks had their travel extracted; sources must travel again so that the
   // compiler's LX/LY/LZ extraction finds the same linear movement.
   restore_linear_movement(scene);
   QcWriteOptions options;
   options.smd.lossless = lossless;
+  std::vector<std::string> renames;
+  options.messages = &renames;
   if (!qc.parent_path().empty()) fs::create_directories(qc.parent_path());
   write_qc_project(scene, qc, options);
+  for (const std::string& rename : renames) {
+    const std::string line = input.string() + ": " + rename;
+    if (messages)
+      messages->push_back(line);
+    else
+      std::printf("%s\n", escape_control_characters(line).c_str());
+  }
 }
 
 fs::path output_path(const ConvertRequest& request, std::string* kind) {
@@ -132,6 +145,8 @@ fs::path run_convert(const ConvertRequest& request) {
   load.allow_outside_files = request.allow_outside_files;
   // The input, companions, textures, the fragment: never written over.
   FilesReadLog read(request.input.string());
+  load.max_pixels = uint64_t(request.max_megapixels) << 20;
+  if (kind == "mdl") load.max_triangles_per_mesh = mdl::kMaxTriangles;
   Scene scene = load_scene(request.input, load);
   // What the readers changed, dropped or could not use (vertex colours, morph targets, the up
   // axis, a missing texture become a plain base colour...).
@@ -146,7 +161,7 @@ fs::path run_convert(const ConvertRequest& request) {
     options.scale = request.scale;
     write_gltf(scene, output, options);
   } else if (kind == "qc") {
-    write_qc_output(std::move(scene), output, request.lossless);
+    write_qc_output(std::move(scene), output, request.lossless, request.input, &messages);
   } else {
     // A scene from a compiled model (an .mdl, or a glTF goldbridge wrote from one) holds its
     // walks without their travel and the travel in linear_movement: give it back, so that the
@@ -155,21 +170,22 @@ fs::path run_convert(const ConvertRequest& request) {
     if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
     const compiled::Model model = compile_model_fitting(
         scene, compile_options(request), parse_animation_fit(request.fit_animation), &messages);
-    const MdlFiles files = serialize_model(model);
+    const MdlFiles files = serialize_model(model, request.input.string());
     for (const fs::path& written : model_file_paths(files, output))
       refuse_output_over_input(written, read.files(), request.input.string());
     write_model_files(files, output);
   }
   if (!request.messages)
     for (const std::string& line : local_messages)
-      std::fprintf(line.rfind("warning: ", 0) == 0 ? stderr : stdout, "%s\n", line.c_str());
+      std::fprintf(line.rfind("warning: ", 0) == 0 ? stderr : stdout, "%s\n",
+                   escape_control_characters(line).c_str());
   return output;
 }
 
 fs::path run_decompile(const fs::path& model, const fs::path& out_dir, bool lossless) {
   if (extension_of(model) != ".mdl") fail_in_file(model.string(), "decompile reads a GoldSrc .mdl");
   fs::path qc = out_dir / (model.stem().string() + ".qc");
-  write_qc_output(load_scene(model), qc, lossless);
+  write_qc_output(load_scene(model), qc, lossless, model, nullptr);
   return qc;
 }
 

@@ -1,6 +1,8 @@
 // `goldbridge convert IN OUT` and `goldbridge decompile MODEL.mdl OUTDIR`.
 #pragma once
 
+#include "importers/image/picture_header.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +24,8 @@ struct ConvertRequest {
   int max_bones = 127;
   std::string motion = "auto";         // root travel: auto | keep | none (root_motion.h)
   std::string fit_animation = "split"; // a clip over the 16-bit offsets: split | resample
+  int max_megapixels = int(kDefaultMaxModelPixels >>
+                           20); // --max-pixels: all source textures of one model, in 2^20 pixels
   // QC commands applied to the converted model ($sequence options, events, attachments...);
   // empty = <input stem>.qci beside the input when it exists.
   std::filesystem::path qc_fragment;

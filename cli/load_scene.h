@@ -2,7 +2,9 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +18,12 @@ struct LoadOptions {
   float fps = 30.0f;                // rate glTF/FBX animations are sampled at (--fps)
   UpAxis up = UpAxis::Y;            // up axis of glTF files (--up)
   bool allow_outside_files = false; // glTF/OBJ/FBX references outside the input's folder
+  uint64_t max_pixels = kDefaultMaxModelPixels; // source textures of one model in all (--max-pixels)
+  // Triangles one SMD mesh may have (the compiler's submodel limit when compiling; 0 = any):
+  // refused as the SMD is read, before the mesh is built.
+  size_t max_triangles_per_mesh = 0;
+  // SMD only: triangles counted into this, not kept (info needs the count, not the vertices).
+  size_t* triangle_count = nullptr;
 };
 
 // Throws gb::Error for unreadable or malformed input and for unsupported extensions. glTF,

@@ -20,10 +20,11 @@
 namespace {
 
 int run_info(const std::string& input, bool json) {
-  gb::Scene scene = gb::cli::load_scene(input);
-  auto description = gb::cli::describe_scene(scene, input);
-  if (json)
-    std::printf("%s\n", description.dump(2).c_str());
+  auto description = gb::cli::describe_file(input);
+  if (json) // names that are not UTF-8 are written with U+FFFD, not refused
+    std::printf(
+        "%s\n",
+        description.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   else
     std::fputs(gb::cli::format_description(description).c_str(), stdout);
   return 0;
@@ -59,6 +60,10 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
       ->check(CLI::IsMember({"split", "resample"}));
   app->add_flag("--allow-outside-files", request.allow_outside_files,
                 "Read glTF/OBJ/FBX images, buffers and .mtl files outside the input's folder");
+  app->add_option("--max-pixels", request.max_megapixels,
+                  "Megapixels (2^20) all source textures of one model may hold, checked before "
+                  "decoding (64: one 8192 x 8192)")
+      ->check(CLI::Range(1, 4096));
 }
 
 // Every command that reads files: the size above which a file is refused unread.

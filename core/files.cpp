@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -142,16 +143,20 @@ static void write_new_file(const fs::path& temp, std::string_view bytes, const s
   if (fd < 0)
     fail_in_file(name, "cannot open file for writing: " + std::string(std::strerror(errno)));
   size_t done = 0;
+  int reason = 0; // why the write stopped, for the message (No space left on device, ...)
   while (done < bytes.size()) {
     const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (wrote < 0 && errno == EINTR) continue;
-    if (wrote <= 0) break;
+    if (wrote <= 0) {
+      reason = wrote < 0 ? errno : ENOSPC;
+      break;
+    }
     done += size_t(wrote);
   }
-  const bool closed = ::close(fd) == 0;
-  if (done < bytes.size() || !closed) {
+  if (::close(fd) != 0 && reason == 0) reason = errno;
+  if (done < bytes.size() || reason != 0) {
     fs::remove(temp, ignored);
-    fail_in_file(name, "write error");
+    fail_in_file(name, "write error: " + std::string(std::strerror(reason)));
   }
 }
 

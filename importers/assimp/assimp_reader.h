@@ -39,6 +39,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -53,6 +54,9 @@ struct AssimpReadOptions {
   // .mtl and texture files outside the model's folder tree are refused with a warning unless
   // this is set (core/outside_files.h).
   bool allow_outside_files = false;
+  // Pixels the textures the model's materials use may hold together, checked from each
+  // image's header before it is decoded (as for glTF).
+  uint64_t max_pixels = kDefaultMaxModelPixels;
 };
 
 // Warnings ("file: text") go to `warnings` when given, else to scene.warnings.

@@ -32,6 +32,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "importers/image/picture_header.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -50,6 +51,9 @@ struct GltfReadOptions {
   // Images and buffers outside the file's folder tree are refused (an image with a warning,
   // a buffer with an error) unless this is set (core/outside_files.h).
   bool allow_outside_files = false;
+  // Pixels the images the model's materials use may hold together (checked from the image
+  // headers before decoding); images no material of a drawn mesh uses are never decoded.
+  uint64_t max_pixels = kDefaultMaxModelPixels;
 };
 
 Scene read_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr,
