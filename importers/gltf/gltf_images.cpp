@@ -25,17 +25,33 @@ int source_of(const tinygltf::Model& model, int texture) {
   return source >= 0 && size_t(source) < model.images.size() ? source : -1;
 }
 
-// Per image: is it the base colour of a material some mesh node draws with?
+// The materials a primitive is drawn with: its own, and those KHR_materials_variants maps it
+// to (the skin families of a model goldbridge wrote, a viewer's variants).
+std::vector<int> materials_of(const tinygltf::Primitive& primitive) {
+  std::vector<int> materials{primitive.material};
+  const auto variants = primitive.extensions.find("KHR_materials_variants");
+  if (variants == primitive.extensions.end()) return materials;
+  const tinygltf::Value& mappings = variants->second.Get("mappings");
+  if (!mappings.IsArray()) return materials;
+  for (size_t i = 0; i < mappings.ArrayLen(); ++i) {
+    const tinygltf::Value& material = mappings.Get(int(i)).Get("material");
+    if (material.IsInt()) materials.push_back(material.GetNumberAsInt());
+  }
+  return materials;
+}
+
+// Per image: is it the base colour of a material some mesh node draws with, or maps to?
 std::vector<uint8_t> wanted_images(const tinygltf::Model& model) {
   std::vector<uint8_t> wanted(model.images.size(), 0);
   for (const tinygltf::Node& node : model.nodes) {
     if (node.mesh < 0 || size_t(node.mesh) >= model.meshes.size()) continue;
-    for (const tinygltf::Primitive& primitive : model.meshes[size_t(node.mesh)].primitives) {
-      if (primitive.material < 0 || size_t(primitive.material) >= model.materials.size()) continue;
-      const tinygltf::Material& material = model.materials[size_t(primitive.material)];
-      const int image = source_of(model, material.pbrMetallicRoughness.baseColorTexture.index);
-      if (image >= 0) wanted[size_t(image)] = 1;
-    }
+    for (const tinygltf::Primitive& primitive : model.meshes[size_t(node.mesh)].primitives)
+      for (const int index : materials_of(primitive)) {
+        if (index < 0 || size_t(index) >= model.materials.size()) continue;
+        const tinygltf::Material& material = model.materials[size_t(index)];
+        const int image = source_of(model, material.pbrMetallicRoughness.baseColorTexture.index);
+        if (image >= 0) wanted[size_t(image)] = 1;
+      }
   }
   return wanted;
 }
