@@ -11,9 +11,9 @@
 #include "exporters/mdl/fit_animation.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
+#include "formats/mdl/mdl_layout.h"
 #include "importers/bmp/bmp_reader.h"
 #include "importers/image/image_reader.h"
-#include "formats/mdl/mdl_layout.h"
 #include "importers/qc/qc_fragment.h"
 
 #include <algorithm>

@@ -18,7 +18,8 @@ struct LoadOptions {
   float fps = 30.0f;                // rate glTF/FBX animations are sampled at (--fps)
   UpAxis up = UpAxis::Y;            // up axis of glTF files (--up)
   bool allow_outside_files = false; // glTF/OBJ/FBX references outside the input's folder
-  uint64_t max_pixels = kDefaultMaxModelPixels; // source textures of one model in all (--max-pixels)
+  uint64_t max_pixels =
+      kDefaultMaxModelPixels; // source textures of one model in all (--max-pixels)
   // Triangles one SMD mesh may have (the compiler's submodel limit when compiling; 0 = any):
   // refused as the SMD is read, before the mesh is built.
   size_t max_triangles_per_mesh = 0;

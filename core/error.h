@@ -10,8 +10,8 @@ namespace gb {
 
 struct SourcePosition {
   std::string file;
-  int line = 0;            // 1-based, 0 = unknown (binary files)
-  int column = 0;          // 1-based, 0 = unknown
+  int line = 0;             // 1-based, 0 = unknown (binary files)
+  int column = 0;           // 1-based, 0 = unknown
   int64_t byte_offset = -1; // for binary files, -1 = unknown
 };
 
@@ -30,7 +30,8 @@ private:
 };
 
 // Shorthands for the two kinds of position.
-[[noreturn]] void fail_at_line(const std::string& file, int line, int column, const std::string& what);
+[[noreturn]] void fail_at_line(const std::string& file, int line, int column,
+                               const std::string& what);
 [[noreturn]] void fail_at_byte(const std::string& file, int64_t offset, const std::string& what);
 [[noreturn]] void fail_in_file(const std::string& file, const std::string& what);
 

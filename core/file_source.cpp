@@ -8,11 +8,14 @@ namespace gb {
 
 namespace fs = std::filesystem;
 
-std::optional<fs::path> DiskFileSource::find(const fs::path& base, std::string_view relative) const {
+std::optional<fs::path> DiskFileSource::find(const fs::path& base,
+                                             std::string_view relative) const {
   return find_file_ignore_case(base, relative);
 }
 
-std::string DiskFileSource::read(const fs::path& path) const { return read_file(path); }
+std::string DiskFileSource::read(const fs::path& path) const {
+  return read_file(path);
+}
 
 static std::string memory_key(const fs::path& path) {
   return fs::path(normalize_separators(path.generic_string())).lexically_normal().generic_string();

@@ -1,5 +1,5 @@
-// Half-Life name tables (used by QC, MDL and every exporter): the Half-Life SDK's activity list (dlls/activity.h,
-// numbers 1..76 as studiomdl's table has them) and the motion/axis names.
+// Half-Life name tables (used by QC, MDL and every exporter): the Half-Life SDK's activity list
+// (dlls/activity.h, numbers 1..76 as studiomdl's table has them) and the motion/axis names.
 #pragma once
 
 #include <cstdint>

@@ -127,7 +127,9 @@ struct Animation {
   std::vector<uint8_t> bone_present;
   std::vector<BonePose> poses; // frame-major: poses[frame * bone_count + bone]
   int frame_count() const { return bone_count ? int(poses.size()) / bone_count : 0; }
-  const BonePose& pose(int frame, int bone) const { return poses[size_t(frame) * bone_count + bone]; }
+  const BonePose& pose(int frame, int bone) const {
+    return poses[size_t(frame) * bone_count + bone];
+  }
   BonePose& pose(int frame, int bone) { return poses[size_t(frame) * bone_count + bone]; }
   bool operator==(const Animation&) const = default;
 };
@@ -204,8 +206,8 @@ struct Sequence {
 };
 
 struct BodyModel {
-  std::string name; // SMD name as the QC writes it, or "blank"
-  int mesh = -1;    // index into Scene::meshes; -1 = blank
+  std::string name;     // SMD name as the QC writes it, or "blank"
+  int mesh = -1;        // index into Scene::meshes; -1 = blank
   bool reverse = false; // `reverse`: keep the source winding (no flip)
   float scale = 1.0f;   // effective scale of this model
   bool operator==(const BodyModel&) const = default;
@@ -225,8 +227,8 @@ struct TextureGroup {
 };
 
 struct Controller {
-  int channel = 0;  // 0..3 entity controllers, 4 = mouth
-  std::string bone; // matched case-insensitively against Scene::bones
+  int channel = 0;   // 0..3 entity controllers, 4 = mouth
+  std::string bone;  // matched case-insensitively against Scene::bones
   uint32_t type = 0; // one motion bit
   float start = 0.0f;
   float end = 0.0f;
@@ -276,7 +278,7 @@ struct GameData {
   std::vector<Attachment> attachments;
   std::vector<Hitbox> hitboxes;
   std::vector<HitGroup> hit_groups;
-  glm::vec3 eye_position{0.0f}; // as the QC gives it (SMD axes; the compiler turns it)
+  glm::vec3 eye_position{0.0f};             // as the QC gives it (SMD axes; the compiler turns it)
   glm::vec3 bbox_min{0.0f}, bbox_max{0.0f}; // movement hull ($bbox), engine axes
   glm::vec3 cbox_min{0.0f}, cbox_max{0.0f}; // clipping box ($cbox), engine axes
   int flags = 0;
@@ -285,7 +287,7 @@ struct GameData {
   bool clip_to_textures = false;
   std::vector<std::string> mirror_bones;
   std::vector<BoneRename> renamed_bones;
-  std::string root_bone; // $root: parsed, unused by the engine
+  std::string root_bone;                              // $root: parsed, unused by the engine
   std::vector<std::pair<int, std::string>> qc_pivots; // $pivot: parsed, unused
   bool operator==(const GameData&) const = default;
 };

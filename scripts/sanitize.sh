@@ -19,13 +19,15 @@ seconds="${GOLDBRIDGE_FUZZ_SECONDS:-20}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DGOLDBRIDGE_FUZZ=ON -DGOLDBRIDGE_TESTS=ON -DGOLDBRIDGE_BENCH=OFF
-cmake --build "$build" -j "$(nproc)" --target goldbridge test_malformed goldbridge_fuzz_targets
+cmake --build "$build" -j "$(nproc)" --target goldbridge test_malformed test_malformed_text \
+  goldbridge_fuzz_targets
 
 # A sanitizer report ends the process with an error instead of a message nobody reads.
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export GOLDBRIDGE_CORPUS="$corpus"
 GOLDBRIDGE_CLI="$root/$build/cli/goldbridge" "$build/tests/malformed/test_malformed"
+GOLDBRIDGE_CLI="$root/$build/cli/goldbridge" "$build/tests/malformed/test_malformed_text"
 
 seeds="$build/fuzz-seeds"
 bash fuzz/make_seeds.sh "$corpus" "$seeds" >/dev/null

@@ -12,10 +12,10 @@
 namespace gb {
 
 // `src` holds src_width * src_height texels of 4 floats, row-major. Each axis is filtered
-// with the filters OpenImageIO's resize uses: lanczos3 of width 6 output texels when shrinking (what
-// ImageBufAlgo::resize uses, and the same result away from the borders), catmull-rom of
-// width 4 source texels when growing; an axis that keeps its size is copied. Taps outside
-// the image are left out and the others renormalised.
+// with the filters OpenImageIO's resize uses: lanczos3 of width 6 output texels when shrinking
+// (what ImageBufAlgo::resize uses, and the same result away from the borders), catmull-rom of width
+// 4 source texels when growing; an axis that keeps its size is copied. Taps outside the image are
+// left out and the others renormalised.
 std::vector<float> resample_rgba(const std::vector<float>& src, int src_width, int src_height,
                                  int dst_width, int dst_height);
 

@@ -13,8 +13,8 @@ namespace gb::compile {
 
 // Compiled bones and how scene bones map onto them.
 struct BoneTable {
-  std::vector<compiled::Bone> bones;   // value[] = default pose (scaled), scale[] still 0
-  std::vector<int> scene_to_compiled;  // per Scene::bones entry, -1 when pruned
+  std::vector<compiled::Bone> bones;  // value[] = default pose (scaled), scale[] still 0
+  std::vector<int> scene_to_compiled; // per Scene::bones entry, -1 when pruned
 };
 
 // 1. Bone table (§8): bones used by vertices (and their ancestors), plus bones that

@@ -1,8 +1,8 @@
 // $sequencegroup / $sequence: every option written explicitly inside a brace block, events in
 // braces of their own, so that the reader resets nothing it should keep.
+#include "core/hl_names.h"
 #include "core/strings.h"
 #include "exporters/qc/qc_text.h"
-#include "core/hl_names.h"
 
 #include <set>
 

@@ -1,6 +1,6 @@
 // The one-line commands: paths, defaults, header values, links to bones, texture settings.
-#include "core/strings.h"
 #include "core/hl_names.h"
+#include "core/strings.h"
 #include "importers/qc/qc_reader_state.h"
 
 #include <algorithm>

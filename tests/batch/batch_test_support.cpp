@@ -19,8 +19,8 @@ RunResult run_interrupted(const fs::path& in, const fs::path& out, const std::st
   // a loaded machine the command may not have set up its handler by then, and the default
   // action's status (128 + 2) reads the same 130. The wait is bounded (60 s).
   const std::string log = quoted(out.parent_path() / "interrupted.log");
-  const std::string command = quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) +
-                              " " + options;
+  const std::string command =
+      quoted(cli_path()) + " batch " + quoted(in) + " " + quoted(out) + " " + options;
   return gb::test::run_shell("{ " + command + " > " + log + " 2>&1 & pid=$!; i=0; " +
                              "while [ ! -s " + log + " ] && [ $i -lt 1200 ]; do sleep 0.05; " +
                              "i=$((i + 1)); done; kill -INT $pid; wait $pid; status=$?; cat " +
