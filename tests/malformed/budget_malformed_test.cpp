@@ -63,32 +63,10 @@ std::string one_colour_png(uint32_t width, uint32_t height) {
   return png;
 }
 
-uint32_t u32(const std::string& bytes, size_t at) {
-  uint32_t value;
-  std::memcpy(&value, bytes.data() + at, 4);
-  return value;
-}
-void put32(std::string& out, uint32_t value) {
-  out.append(reinterpret_cast<const char*>(&value), 4);
-}
-
 struct Glb {
   json document;
   std::string binary;
 };
-
-const std::string& crate_glb() {
-  static const std::string bytes = [] {
-    const fs::path dir = scratch_dir("malformed/budget_crate_glb");
-    const std::string mdl = quoted((dir / "crate.mdl").string());
-    run_cli("compile " + quoted((source_dir() / "fixtures/crate/crate.qc").string()) + " -q -o " +
-            mdl);
-    const RunResult converted = run_cli("convert " + mdl + " " + quoted((dir / "c.glb").string()));
-    EXPECT_EQ(converted.exit_code, 0) << converted.output;
-    return converted.exit_code == 0 ? gb::read_file(dir / "c.glb") : std::string();
-  }();
-  return bytes;
-}
 
 Glb crate() {
   const std::string& bytes = crate_glb();

@@ -18,24 +18,6 @@ using namespace gb::test;
 
 constexpr int kHostileDepth = 20000; // crashed info, convert and batch before the bound
 
-void put32(std::string& out, uint32_t value) {
-  out.append(reinterpret_cast<const char*>(&value), 4);
-}
-
-// The crate as a .glb, converted once per test program.
-const std::string& crate_glb() {
-  static const std::string bytes = [] {
-    const fs::path dir = scratch_dir("malformed/depth_crate_glb");
-    const std::string mdl = quoted((dir / "crate.mdl").string());
-    run_cli("compile " + quoted((source_dir() / "fixtures/crate/crate.qc").string()) + " -q -o " +
-            mdl);
-    const RunResult converted = run_cli("convert " + mdl + " " + quoted((dir / "c.glb").string()));
-    EXPECT_EQ(converted.exit_code, 0) << converted.output;
-    return converted.exit_code == 0 ? gb::read_file(dir / "c.glb") : std::string();
-  }();
-  return bytes;
-}
-
 // The crate's glb with `json` (which must keep the glb's own JSON valid) as its JSON chunk.
 std::string glb_with_json(std::string json) {
   const std::string& glb = crate_glb();

@@ -25,15 +25,6 @@ struct Glb {
   std::string binary; // the BIN chunk
 };
 
-uint32_t u32(const std::string& bytes, size_t at) {
-  uint32_t value;
-  std::memcpy(&value, bytes.data() + at, 4);
-  return value;
-}
-void put32(std::string& out, uint32_t value) {
-  out.append(reinterpret_cast<const char*>(&value), 4);
-}
-
 Glb split_glb(const std::string& bytes) {
   const uint32_t json_length = u32(bytes, 12);
   Glb glb{json::parse(bytes.substr(20, json_length)), {}};
@@ -55,21 +46,6 @@ std::string join_glb(const Glb& glb) {
     out += std::string("BIN\0", 4) + glb.binary;
   }
   return out;
-}
-
-// The crate converted to .glb once per test program.
-const std::string& crate_glb() {
-  static const std::string bytes = [] {
-    const fs::path dir = scratch_dir("malformed/crate_glb");
-    const std::string qc = quoted((source_dir() / "fixtures/crate/crate.qc").string());
-    const std::string mdl = quoted((dir / "crate.mdl").string());
-    const RunResult compiled = run_cli("compile " + qc + " -q -o " + mdl);
-    const RunResult converted =
-        run_cli("convert " + mdl + " " + quoted((dir / "crate.glb").string()));
-    EXPECT_EQ(converted.exit_code, 0) << compiled.output << converted.output;
-    return converted.exit_code == 0 ? gb::read_file(dir / "crate.glb") : std::string();
-  }();
-  return bytes;
 }
 
 void expect_glb_fails(const std::string& label, const std::function<void(Glb&)>& damage) {

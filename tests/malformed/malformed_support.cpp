@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <regex>
 
@@ -82,6 +83,41 @@ void write_bytes(const fs::path& path, const std::string& bytes) {
   fs::create_directories(path.parent_path());
   std::ofstream out(path, std::ios::binary);
   out.write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+const std::string& crate_mdl() {
+  static const std::string bytes = [] {
+    const fs::path dir = scratch_dir("malformed/crate");
+    const RunResult run =
+        run_cli("compile " + quoted((source_dir() / "fixtures/crate/crate.qc").string()) +
+                " -q -o " + quoted((dir / "crate.mdl").string()));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return run.exit_code == 0 ? gb::read_file(dir / "crate.mdl") : std::string();
+  }();
+  return bytes;
+}
+
+const std::string& crate_glb() {
+  static const std::string bytes = [] {
+    if (crate_mdl().empty()) return std::string();
+    const fs::path dir = scratch_dir("malformed/crate_glb");
+    write_bytes(dir / "crate.mdl", crate_mdl());
+    const RunResult converted = run_cli("convert " + quoted((dir / "crate.mdl").string()) + " " +
+                                        quoted((dir / "crate.glb").string()));
+    EXPECT_EQ(converted.exit_code, 0) << converted.output;
+    return converted.exit_code == 0 ? gb::read_file(dir / "crate.glb") : std::string();
+  }();
+  return bytes;
+}
+
+uint32_t u32(const std::string& bytes, size_t at) {
+  uint32_t value = 0;
+  std::memcpy(&value, bytes.data() + at, 4);
+  return value;
+}
+
+void put32(std::string& out, uint32_t value) {
+  out.append(reinterpret_cast<const char*>(&value), 4);
 }
 
 } // namespace gb::test

@@ -3,6 +3,8 @@
 // output folder stays empty (no output, no temporary file).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -41,5 +43,14 @@ CaseDirs case_dirs(const std::string& name);
 
 // Writes `bytes` to `path` (creating folders).
 void write_bytes(const std::filesystem::path& path, const std::string& bytes);
+
+// fixtures/crate compiled to .mdl, and that converted to .glb, once per test program: the
+// undamaged files the cases start from (empty, with a failure recorded, if either fails).
+const std::string& crate_mdl();
+const std::string& crate_glb();
+
+// Little-endian 32-bit values inside binary files (MDL, GLB) being damaged.
+uint32_t u32(const std::string& bytes, size_t at);
+void put32(std::string& out, uint32_t value);
 
 } // namespace gb::test

@@ -13,19 +13,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace gb::test;
 
-// The crate compiled once per test program.
-const std::string& crate_mdl() {
-  static const std::string bytes = [] {
-    const fs::path dir = scratch_dir("malformed/crate");
-    const RunResult run =
-        run_cli("compile " + quoted((source_dir() / "fixtures/crate/crate.qc").string()) +
-                " -q -o " + quoted((dir / "crate.mdl").string()));
-    EXPECT_EQ(run.exit_code, 0) << run.output;
-    return run.exit_code == 0 ? gb::read_file(dir / "crate.mdl") : std::string();
-  }();
-  return bytes;
-}
-
 void expect_each_fails(const std::string& group, const std::vector<DamagedFile>& files) {
   ASSERT_FALSE(files.empty());
   for (const DamagedFile& damaged : files) {

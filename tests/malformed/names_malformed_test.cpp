@@ -21,18 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace gb::test;
 
-const std::string& crate_mdl() {
-  static const std::string bytes = [] {
-    const fs::path dir = scratch_dir("malformed/names_crate");
-    const RunResult run =
-        run_cli("compile " + quoted((source_dir() / "fixtures/crate/crate.qc").string()) +
-                " -q -o " + quoted((dir / "crate.mdl").string()));
-    EXPECT_EQ(run.exit_code, 0) << run.output;
-    return run.exit_code == 0 ? gb::read_file(dir / "crate.mdl") : std::string();
-  }();
-  return bytes;
-}
-
 // `mdl` with its header name (64 bytes at offset 8) set to `name`.
 std::string with_header_name(std::string mdl, const std::string& name) {
   std::memset(mdl.data() + 8, 0, 64);
@@ -64,10 +52,6 @@ TEST(MalformedNames, DamagedModelsAreNamedByTheirFileNotTheirHeader) {
   }
   EXPECT_GT(failures, 0);
   fs::remove_all(dirs.out);
-}
-
-void put32(std::string& out, uint32_t value) {
-  out.append(reinterpret_cast<const char*>(&value), 4);
 }
 
 TEST(MalformedNames, ConvertErrorsNameTheInputNotTheOutput) {

@@ -35,8 +35,9 @@ std::string compile_command(const fs::path& qc, const fs::path& mdl) {
   return "compile " + quoted(qc.string()) + " -q -o " + quoted(mdl.string());
 }
 
-// The crate compiled from its own sources, once: what every tolerated variant must give.
-const std::string& crate_mdl() {
+// The crate compiled from a copy of its sources laid out as the variants are, once: what every
+// tolerated variant must give.
+const std::string& copied_crate_mdl() {
   static const std::string bytes = [] {
     const fs::path dir = scratch_dir("malformed/text_crate");
     const fs::path qc = write_crate(dir, crate_file("crate.qc"));
@@ -69,8 +70,8 @@ TEST(MalformedText, QcThatIsNotText) {
   std::string noise(4096, '\0');
   for (char& c : noise) c = char(random() & 0xFF);
   expect_qc_refused("random", noise, Position::kByte, "binary data");
-  ASSERT_FALSE(crate_mdl().empty());
-  expect_qc_refused("compiled_model", crate_mdl(), Position::kByte, "binary data");
+  ASSERT_FALSE(copied_crate_mdl().empty());
+  expect_qc_refused("compiled_model", copied_crate_mdl(), Position::kByte, "binary data");
 }
 
 std::string utf16le(const std::string& ascii) {
@@ -91,7 +92,7 @@ TEST(MalformedText, QcInUtf16) {
 // Compiles the crate with its QC and SMDs changed by `change`; the model must be the crate's.
 void expect_same_crate(const std::string& label,
                        const std::function<void(std::string& name, std::string& text)>& change) {
-  ASSERT_FALSE(crate_mdl().empty());
+  ASSERT_FALSE(copied_crate_mdl().empty());
   const fs::path dir = scratch_dir("malformed/text/" + label);
   for (std::string name : {"crate.qc", "crate_ref.smd", "crate_idle.smd", "crate_open.smd"}) {
     std::string text = crate_file(name);
@@ -101,7 +102,7 @@ void expect_same_crate(const std::string& label,
   write_bytes(dir / "crate.bmp", crate_file("crate.bmp"));
   const RunResult run = run_cli(compile_command(dir / "crate.qc", dir / "crate.mdl"));
   ASSERT_EQ(run.exit_code, 0) << label << ": " << run.output;
-  EXPECT_TRUE(gb::read_file(dir / "crate.mdl") == crate_mdl()) << label << ": another model";
+  EXPECT_TRUE(gb::read_file(dir / "crate.mdl") == copied_crate_mdl()) << label << ": another model";
 }
 
 std::string with_line_ends(std::string text, const std::string& end) {
