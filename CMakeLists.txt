@@ -40,7 +40,7 @@ target_link_libraries(goldbridge_all INTERFACE goldbridge_core goldbridge_mdl_fo
   goldbridge_import_image goldbridge_import_assimp goldbridge_import_bmp goldbridge_import_smd
   goldbridge_import_qc goldbridge_import_mdl goldbridge_import_gltf
   goldbridge_export_bmp goldbridge_export_smd goldbridge_export_qc goldbridge_export_mdl
-  goldbridge_export_gltf)
+  goldbridge_export_gltf goldbridge_export_render)
 
 add_subdirectory(cli)
 

@@ -14,6 +14,7 @@ add_library(goldbridge_cli_commands STATIC
   convert_command.cpp
   info.cpp
   load_scene.cpp
+  render_command.cpp
 )
 target_link_libraries(goldbridge_cli_commands PUBLIC goldbridge_all nlohmann_json::nlohmann_json
   Threads::Threads)

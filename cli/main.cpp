@@ -6,6 +6,7 @@
 #include "cli/convert_command.h"
 #include "cli/info.h"
 #include "cli/load_scene.h"
+#include "cli/render_command.h"
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
@@ -153,6 +154,32 @@ int main(int argc, char** argv) {
   batch->add_option("--report", batch_request.report, "Write a JSON report of every file");
   add_input_size_option(batch, max_input_size);
 
+  gb::cli::RenderRequest render_request;
+  CLI::App* render = app.add_subcommand(
+      "render", "Draw the .mdl a model is or would become as a PNG (software renderer)");
+  render->add_option("model", render_request.input, "Input file (any kind convert reads)")
+      ->required();
+  render->add_option("output", render_request.output, "Output PNG (optional with --sheet)");
+  render->add_option("--sheet", render_request.sheet,
+                     "Also write a contact sheet: every sequence (first, middle, last frame), "
+                     "skin family and bodygroup");
+  render->add_option("--seq", render_request.sequence, "Sequence name or index (default 0)");
+  render->add_option("--frame", render_request.frame, "Frame of the sequence (default 0)");
+  render->add_option("--skin", render_request.skin, "Skin family (default 0)");
+  render->add_option("--body", render_request.body, "Bodygroup value (default 0)");
+  render->add_option("--size", render_request.size, "Picture size WxH (default 512x512)");
+  render->add_option("--view", render_request.view, "front, side, top or three-quarter (default)");
+  render->add_option("--yaw", render_request.yaw, "Camera yaw in degrees (0 = front, 90 = left)");
+  render->add_option("--pitch", render_request.pitch, "Camera pitch in degrees (90 = top)");
+  render->add_option("--background", render_request.background,
+                     "R,G,B (default 64,64,64) or transparent");
+  render->add_flag("--bind", render_request.bind, "Draw the bind pose instead of a sequence");
+  render->add_flag("--unlit", render_request.unlit,
+                   "Texel colours without lighting (to compare with other viewers)");
+  render->add_flag("-q,--quiet", render_request.quiet, "Print nothing but errors");
+  add_conversion_options(render, render_request.convert);
+  add_input_size_option(render, max_input_size);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -164,6 +191,10 @@ int main(int argc, char** argv) {
   try {
     if (*info) return run_info(info_input, info_json);
     if (*batch) return gb::cli::run_batch(batch_request);
+    if (*render) {
+      gb::cli::run_render(render_request);
+      return 0;
+    }
     if (*convert) {
       gb::cli::run_convert(convert_request);
       return 0;

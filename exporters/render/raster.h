@@ -1,0 +1,36 @@
+// Triangle rasterizing: fixed-point edge functions (1/16 pixel) with a top-left fill rule, so
+// coverage is exact and the same on every machine, and a depth buffer.
+#pragma once
+
+#include "exporters/render/render.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gb::render {
+
+struct ScreenCorner {
+  int64_t x = 0, y = 0; // 1/16 pixel, y down
+  float depth = 0.0f;   // larger is nearer the camera
+  float s = 0.0f, t = 0.0f, light = 1.0f;
+};
+
+struct ScreenTriangle {
+  std::array<ScreenCorner, 3> corners;
+  const compiled::Texture* texture = nullptr;
+};
+
+struct Target {
+  RgbaImage image;
+  std::vector<float> depth; // width * height
+};
+
+// Pixel position in 1/16 pixel.
+int64_t to_fixed(float pixels);
+
+// Draws the triangle when it faces the camera (the engine culls back faces). Additive
+// textures are depth-tested but do not write depth.
+void draw_triangle(const ScreenTriangle& triangle, Target& target);
+
+} // namespace gb::render
