@@ -4,8 +4,10 @@ find_package(Threads REQUIRED)
 
 add_library(goldbridge_cli_commands STATIC
   batch_command.cpp
+  batch_index.cpp
   batch_inputs.cpp
   batch_plan.cpp
+  batch_preview.cpp
   batch_progress.cpp
   batch_report.cpp
   batch_run.cpp

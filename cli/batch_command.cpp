@@ -1,5 +1,6 @@
 #include "cli/batch_command.h"
 
+#include "cli/batch_index.h"
 #include "cli/batch_plan.h"
 #include "cli/batch_progress.h"
 #include "cli/batch_report.h"
@@ -56,8 +57,9 @@ int run_batch(const BatchRequest& request) {
   size_t pending = 0;
   for (const BatchItem& item : items) pending += item.status == BatchStatus::pending;
   BatchProgress progress(progress_style_for_stderr(request.quiet), pending);
-  BatchRunOptions options{request.in_dir, request.out_dir, request.convert, request.force,
-                          worker_count(request.jobs)};
+  BatchRunOptions options{
+      request.in_dir,  request.out_dir, request.convert, request.force, worker_count(request.jobs),
+      request.previews};
   const bool interrupted = run_batch_items(items, options, progress);
   progress.close();
 
@@ -68,6 +70,10 @@ int run_batch(const BatchRequest& request) {
     nlohmann::json doc = report_json(items, request.in_dir, request.out_dir, request.to, seconds);
     if (request.report.has_parent_path()) fs::create_directories(request.report.parent_path());
     write_file_atomic(request.report, doc.dump(2) + "\n");
+  }
+  if (request.previews) {
+    fs::create_directories(request.out_dir);
+    write_file_atomic(request.out_dir / "index.html", index_html(items, request.in_dir, seconds));
   }
   if (interrupted) return 130;
   return count_statuses(items).failed > 0 ? 1 : 0;

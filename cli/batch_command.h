@@ -20,8 +20,11 @@ struct BatchRequest {
   bool quiet = false;           // no progress and no summary; failures are still printed
   bool force = false;           // redo up-to-date outputs
   std::filesystem::path report; // empty = no JSON report
+  bool previews = false;        // a PNG beside each output and OUT_DIR/index.html
 };
 
+// With `previews`, each output gets "<stem>.preview.png" beside it (the first sequence, three-
+// quarter view) and OUT_DIR gets index.html (cli/batch_index.h).
 // Returns the exit status: 0 when nothing failed, 1 when a file failed (or IN_DIR is not a
 // folder), 130 when interrupted by SIGINT/SIGTERM.
 int run_batch(const BatchRequest& request);

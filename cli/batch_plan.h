@@ -18,6 +18,10 @@ struct BatchItem {
   BatchStatus status = BatchStatus::pending;
   std::string reason;
   double seconds = 0.0;
+  // --previews: what the index page shows of an item that has an output.
+  std::string preview; // '/'-separated, relative to OUT_DIR; empty = none
+  size_t bones = 0, triangles = 0, sequences = 0, textures = 0;
+  std::vector<std::string> warnings; // the conversion's "warning: ..." lines, and a failed preview
 };
 
 // A regular file below IN_DIR (cli/batch_walk.h lists them).

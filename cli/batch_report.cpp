@@ -32,7 +32,7 @@ BatchTotals count_statuses(const std::vector<BatchItem>& items) {
   return totals;
 }
 
-std::string format_summary(const std::vector<BatchItem>& items, double seconds) {
+std::string summary_head(const std::vector<BatchItem>& items, double seconds) {
   const BatchTotals t = count_statuses(items);
   char head[256];
   std::snprintf(head, sizeof head,
@@ -40,7 +40,11 @@ std::string format_summary(const std::vector<BatchItem>& items, double seconds) 
                 items.size(), seconds, t.converted, t.up_to_date, t.skipped, t.failed);
   std::string text = head;
   if (t.interrupted) text += ", interrupted " + std::to_string(t.interrupted);
-  text += "\n";
+  return text;
+}
+
+std::string format_summary(const std::vector<BatchItem>& items, double seconds) {
+  std::string text = summary_head(items, seconds) + "\n";
   for (const BatchItem& item : items)
     if (item.status == BatchStatus::skipped)
       text += escape_control_characters("skipped " + item.input + ": " + item.reason) + "\n";

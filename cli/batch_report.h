@@ -16,6 +16,9 @@ struct BatchTotals {
 
 BatchTotals count_statuses(const std::vector<BatchItem>& items);
 
+// "N files in S s: converted 12, up to date 3, skipped 2, failed 1[, interrupted 1]".
+std::string summary_head(const std::vector<BatchItem>& items, double seconds);
+
 // "converted 12, up to date 3, skipped 2, failed 1" then one line per failure (its reason)
 // and per skip; `items` are sorted by input, so the text does not depend on -j.
 std::string format_summary(const std::vector<BatchItem>& items, double seconds);

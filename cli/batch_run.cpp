@@ -1,5 +1,6 @@
 #include "cli/batch_run.h"
 
+#include "cli/batch_preview.h"
 #include "cli/batch_walk.h"
 #include "cli/convert_command.h"
 #include "core/error.h"
@@ -83,6 +84,7 @@ void convert_item(BatchItem& item, const BatchRunOptions& options) {
     fail_in_file(item.input, problem);
   if (!options.force && up_to_date(output, item.newest_source)) {
     item.status = BatchStatus::up_to_date;
+    if (options.previews) add_preview(item, options, output, {});
     return;
   }
   fs::create_directories(output.parent_path());
@@ -96,6 +98,7 @@ void convert_item(BatchItem& item, const BatchRunOptions& options) {
   request.messages = &messages;
   run_convert(request);
   item.status = BatchStatus::converted;
+  if (options.previews) add_preview(item, options, output, messages);
 }
 
 } // namespace

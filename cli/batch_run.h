@@ -15,6 +15,7 @@ struct BatchRunOptions {
   ConvertRequest convert; // options for every file; input and output set per file
   bool force = false;     // redo outputs that are up to date
   unsigned jobs = 1;      // workers; each holds one model in memory at a time
+  bool previews = false;  // a picture beside each output (cli/batch_preview.h)
 };
 
 // Converts every pending item (errors are caught per item and become `failed` with the

@@ -152,6 +152,8 @@ int main(int argc, char** argv) {
   batch->add_flag("-q,--quiet", batch_request.quiet, "No progress or summary; failures only");
   batch->add_flag("--force", batch_request.force, "Redo outputs that are up to date");
   batch->add_option("--report", batch_request.report, "Write a JSON report of every file");
+  batch->add_flag("--previews", batch_request.previews,
+                  "A picture beside each output (<stem>.preview.png) and OUT_DIR/index.html");
   add_input_size_option(batch, max_input_size);
 
   gb::cli::RenderRequest render_request;

@@ -9,6 +9,7 @@ packages=(
   libmeshoptimizer-dev libgtest-dev libgmock-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libpng-dev libimagequant-dev libtbb-dev libstb-dev
   blender python3-numpy # tests/blender_import: Blender must open every glTF we write
+  chromium # tests/render: batch --previews' index.html opened headless
   libclang-rt-14-dev # ASan, UBSan and libFuzzer runtimes (scripts/sanitize.sh): clang only recommends it
 )
 
