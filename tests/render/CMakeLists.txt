@@ -1,8 +1,9 @@
-# `goldbridge render` and `-- sheet`: bytes, options, pictures of every corpus model.
+# `goldbridge render` and `--sheet`: bytes, options, pictures of every corpus model; the
+# renderer's shading rules on models built in memory; batch --previews in headless Chromium.
 gb_add_test(NAME test_render SOURCES render_test.cpp render_sheet_test.cpp batch_previews_test.cpp
-  render_fixture.cpp LIBS
-                goldbridge_export_bmp goldbridge_import_image)
-    add_dependencies(test_render goldbridge)
+  render_library_test.cpp render_fixture.cpp
+  LIBS goldbridge_export_render goldbridge_export_bmp goldbridge_import_image)
+add_dependencies(test_render goldbridge)
 
 # Held against Blender (one Blender process for every case), so it has its own time limit.
 add_executable(test_render_blender blender_compare_test.cpp render_fixture.cpp)
