@@ -8,6 +8,7 @@
 #include "exporters/render/sheet.h"
 #include "importers/mdl/mdl_reader.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -65,8 +66,9 @@ void parse_size(const std::string& text, int* width, int* height) {
   if (!all_digits(w) || !all_digits(h) || w.size() > 5 || h.size() > 5)
     bad_option("--size", text, "expected WIDTHxHEIGHT, e.g. 512x512");
   *width = std::atoi(w.c_str()), *height = std::atoi(h.c_str());
-  if (*width < 1 || *height < 1 || *width > 8192 || *height > 8192)
-    bad_option("--size", text, "each side must be 1..8192 pixels");
+  // 4096 x 4096 is 64 MiB of colour and 64 MiB of depth: the bound on what a picture costs.
+  if (*width < 1 || *height < 1 || *width > 4096 || *height > 4096)
+    bad_option("--size", text, "each side must be 1..4096 pixels");
 }
 
 std::array<uint8_t, 4> parse_background(const std::string& text) {
@@ -84,6 +86,12 @@ std::array<uint8_t, 4> parse_background(const std::string& text) {
   return rgba;
 }
 
+std::string degrees_text(float degrees) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", double(degrees));
+  return text;
+}
+
 render::View chosen_view(const RenderRequest& request) {
   render::View view = render::named_view("three-quarter");
   if (!request.view.empty()) {
@@ -95,6 +103,10 @@ render::View chosen_view(const RenderRequest& request) {
   }
   if (request.yaw) view.yaw_degrees = *request.yaw;
   if (request.pitch) view.pitch_degrees = *request.pitch;
+  if (!std::isfinite(view.yaw_degrees))
+    bad_option("--yaw", degrees_text(view.yaw_degrees), "must be a finite number of degrees");
+  if (!std::isfinite(view.pitch_degrees) || std::abs(view.pitch_degrees) > 90.0f)
+    bad_option("--pitch", degrees_text(view.pitch_degrees), "must be -90..90 degrees");
   return view;
 }
 
@@ -134,6 +146,11 @@ compiled::Model model_for_picture(const ConvertRequest& convert,
   return model;
 }
 
+static void draw_pictures(const RenderRequest& request, const compiled::Model& model,
+                          const render::PoseChoice& pose, const render::View& view,
+                          const render::Style& style, int width, int height,
+                          const FilesReadLog& read);
+
 void run_render(const RenderRequest& request) {
   if (request.output.empty() && request.sheet.empty())
     fail_in_file(request.input.string(), "nothing to write: give OUT.png or --sheet SHEET.png");
@@ -161,6 +178,19 @@ void run_render(const RenderRequest& request) {
   render::Style style;
   style.background = background;
   style.lit = !request.unlit;
+  try {
+    draw_pictures(request, model, pose, view, style, width, height, read);
+  } catch (const Error& e) { // the renderer's refusals name "picture": say the model
+    if (e.where().file != "picture") throw;
+    fail_in_file(source, e.detail());
+  }
+}
+
+static void draw_pictures(const RenderRequest& request, const compiled::Model& model,
+                          const render::PoseChoice& pose, const render::View& view,
+                          const render::Style& style, int width, int height,
+                          const FilesReadLog& read) {
+  const std::string source = request.input.string();
   if (!request.output.empty()) {
     const render::Camera camera = render::frame_camera(model, pose, view, width, height);
     write_png(request.output, render::render_model(model, pose, camera, style), read, source);

@@ -1,10 +1,12 @@
 #include "exporters/render/raster.h"
 
+#include "core/error.h"
 #include "core/scene.h"
 #include "exporters/render/shading.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace gb::render {
 
@@ -26,8 +28,12 @@ int64_t fill_bias(const ScreenCorner& a, const ScreenCorner& b) {
 
 } // namespace
 
+// Far outside the picture a corner's exact place does not matter, but the edge functions
+// products must stay inside 64 bits: positions are clamped to +-2^23 pixels (NaN to 0).
 int64_t to_fixed(float pixels) {
-  return int64_t(std::llround(double(pixels) * double(kSub)));
+  constexpr double kFar = double(1 << 23);
+  const double clamped = pixels == pixels ? std::clamp(double(pixels), -kFar, kFar) : 0.0;
+  return int64_t(std::llround(clamped * double(kSub)));
 }
 
 void draw_triangle(const ScreenTriangle& triangle, Target& target) {
@@ -43,6 +49,12 @@ void draw_triangle(const ScreenTriangle& triangle, Target& target) {
   const int64_t x1 = std::min<int64_t>(width - 1, std::max({v0.x, v1.x, v2.x}) / kSub + 1);
   const int64_t y0 = std::max<int64_t>(0, std::min({v0.y, v1.y, v2.y}) / kSub - 1);
   const int64_t y1 = std::min<int64_t>(height - 1, std::max({v0.y, v1.y, v2.y}) / kSub + 1);
+  if (x1 < x0 || y1 < y0) return;
+  target.budget -= (x1 - x0 + 1) * (y1 - y0 + 1);
+  if (target.budget < 0)
+    fail_in_file("picture", "more than " + std::to_string(kPixelTestBudget) +
+                                " pixel tests: the model's triangles overlap the picture too many "
+                                "times to draw");
   const int64_t b0 = fill_bias(v1, v2), b1 = fill_bias(v2, v0), b2 = fill_bias(v0, v1);
   const bool additive = triangle.texture && (triangle.texture->flags & kAdditive);
   const double inv_area = 1.0 / double(area);

@@ -21,16 +21,22 @@ struct ScreenTriangle {
   const compiled::Texture* texture = nullptr;
 };
 
+// Pixel tests one picture may make: real models test each pixel a few times; a damaged model
+// of thousands of picture-sized triangles would take minutes, and is refused instead.
+constexpr int64_t kPixelTestBudget = int64_t(1) << 30;
+
 struct Target {
   RgbaImage image;
   std::vector<float> depth; // width * height
+  int64_t budget = kPixelTestBudget;
 };
 
 // Pixel position in 1/16 pixel.
 int64_t to_fixed(float pixels);
 
 // Draws the triangle when it faces the camera (the engine culls back faces). Additive
-// textures are depth-tested but do not write depth.
+// textures are depth-tested but do not write depth. Throws gb::Error when the picture's
+// pixel-test budget runs out.
 void draw_triangle(const ScreenTriangle& triangle, Target& target);
 
 } // namespace gb::render

@@ -47,9 +47,15 @@ std::string fps_text(float fps) {
   return text;
 }
 
+// Bounds on what one sheet holds (the format allows 2048 sequences): 200 rows of 3 tiles at
+// 160 x 172 pixels is 63 MiB of RGBA; the label says what was left out.
+constexpr size_t kMaxSequenceRows = 200;
+constexpr size_t kMaxSkinTiles = 60;
+
 std::vector<Row> sheet_rows(const compiled::Model& model) {
   std::vector<Row> rows;
-  for (size_t s = 0; s < model.sequences.size(); ++s) {
+  const size_t shown = std::min(model.sequences.size(), kMaxSequenceRows);
+  for (size_t s = 0; s < shown; ++s) {
     const compiled::Sequence& seq = model.sequences[s];
     Row row{seq.name + "  " + std::to_string(seq.frame_count) + " frames  " + fps_text(seq.fps) +
                 " fps",
@@ -60,9 +66,12 @@ std::vector<Row> sheet_rows(const compiled::Model& model) {
           Tile{PoseChoice{int(s), frame, false, 0, 0}, "frame " + std::to_string(frame)});
     rows.push_back(std::move(row));
   }
+  if (shown < model.sequences.size())
+    rows.back().label += "  (first " + std::to_string(shown) + " of " +
+                         std::to_string(model.sequences.size()) + " sequences shown)";
   const size_t families = std::max<size_t>(1, model.skin_families.size());
   Row skins{"skins  " + std::to_string(families), {}, false};
-  for (size_t f = 0; f < families; ++f)
+  for (size_t f = 0; f < std::min(families, kMaxSkinTiles); ++f)
     skins.tiles.push_back(Tile{PoseChoice{0, 0, false, int(f), 0}, "skin " + std::to_string(f)});
   rows.push_back(std::move(skins));
   Row bodies{"bodygroups", {}, false};

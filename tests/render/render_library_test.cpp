@@ -1,6 +1,7 @@
 // The renderer's shading rules on models built in memory (exporters/render): fullbright and
 // flat-shade against the light, additive textures adding up without drawing a shared edge
 // twice, chrome mapped from the normal.
+#include "core/error.h"
 #include "core/scene.h"
 #include "exporters/render/render.h"
 
@@ -109,6 +110,23 @@ TEST(RenderShading, ChromeIsMappedFromTheNormal) {
   EXPECT_EQ(leaning_left, red);
   // Without the flag the stored texture coordinates decide: the left of the plate is red.
   EXPECT_EQ(pixel(draw(plate_model(kFullbright, {0.5f, -1, 0}, red, blue)), 10, 32), red);
+}
+
+TEST(RenderShading, EndlessOverdrawIsRefused) {
+  // 1600 triangles of 0.9 x 0.9 of a 1024 x 1024 picture: over the budget of 2^30 pixel tests.
+  compiled::Model model = plate_model(0, kFront, kGrey, kGrey);
+  compiled::Mesh& mesh = model.body_parts[0].models[0].meshes[0];
+  const compiled::TriangleCommand fan = mesh.commands[0];
+  mesh.commands.assign(800, fan);
+  PoseChoice pose;
+  pose.bind = true;
+  const Camera camera = frame_camera(model, pose, named_view("front"), 1024, 1024);
+  try {
+    render_model(model, pose, camera, Style{});
+    ADD_FAILURE() << "drawn";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pixel tests"), std::string::npos) << e.what();
+  }
 }
 
 } // namespace

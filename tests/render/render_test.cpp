@@ -136,7 +136,10 @@ TEST(Render, BadOptionsAreRefusedWithTheirReason) {
   const fs::path qc = write_plate_model(dir / "model", PlateTexture::Skins);
   const fs::path png = dir / "out.png";
   const std::pair<const char*, const char*> cases[] = {
-      {"--size 0x10", "--size: '0x10': each side must be 1..8192 pixels"},
+      {"--size 0x10", "--size: '0x10': each side must be 1..4096 pixels"},
+      {"--size 5000x10", "--size: '5000x10': each side must be 1..4096 pixels"},
+      {"--pitch 91", "--pitch: '91': must be -90..90 degrees"},
+      {"--yaw nan", "--yaw: 'nan': must be a finite number of degrees"},
       {"--size big", "--size: 'big': expected WIDTHxHEIGHT"},
       {"--background 300,0,0", "--background: '300,0,0': expected R,G,B"},
       {"--background red", "--background: 'red': expected R,G,B"},
