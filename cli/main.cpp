@@ -180,6 +180,8 @@ int main(int argc, char** argv) {
                    "Texel colours without lighting (to compare with other viewers)");
   render->add_flag("-q,--quiet", render_request.quiet, "Print nothing but errors");
   add_conversion_options(render, render_request.convert);
+  render->add_option("--qc-fragment", render_request.convert.qc_fragment,
+                     "QC commands for the converted model (default: <input>.qci beside it)");
   add_input_size_option(render, max_input_size);
 
   try {

@@ -28,7 +28,8 @@ constexpr double kMinIou = 0.97;
 // renderers show the same palette texels unlit and nearest-sampled, so what remains is where
 // texel and triangle edges fall (1/16-pixel fixed point here, Blender's float rasterizer
 // there) on small textures, and Blender's sRGB -> linear -> sRGB round trip (+-1): a few
-// units. Wrong texture coordinates, a wrong skin or a missing palette give tens of units.
+// units (at most 0.6 on these cases with Blender 3.4.1). Wrong texture coordinates, a wrong
+// skin or a missing palette give tens of units.
 constexpr double kColourTolerance = 4.0;
 constexpr double kMetresPerUnit = 0.0254; // convert's default --scale
 
