@@ -95,5 +95,43 @@ TEST(RenderSheet, EveryCorpusModelAndFixture) {
   }
 }
 
+// Every corpus source (glTF, FBX, OBJ, QC) is drawn as the .mdl it becomes: render and sheet
+// succeed wherever convert does, and a source convert refuses is refused with the same words.
+TEST(RenderSheet, EveryCorpusSourceRendersWhereItConverts) {
+  GB_REQUIRE_CORPUS(corpus);
+  std::vector<fs::path> sources;
+  for (const char* kind : {"gltf", "fbx", "obj", "hl-sources"})
+    for (const auto& entry : fs::recursive_directory_iterator(corpus / kind)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext == ".glb" || ext == ".gltf" || ext == ".fbx" || ext == ".FBX" || ext == ".obj" ||
+          ext == ".qc")
+        sources.push_back(fs::absolute(entry.path()));
+    }
+  std::sort(sources.begin(), sources.end());
+  ASSERT_GT(sources.size(), 20u);
+  const fs::path dir = fs::absolute(scratch_dir("render_every_source"));
+  size_t drawn = 0;
+  for (const fs::path& source : sources) {
+    // From the source's folder, as a QC's paths expect.
+    const std::string in_folder =
+        "cd " + quoted(source.parent_path().string()) + " && " + quoted(cli_path().string()) + " ";
+    const RunResult run = run_shell(in_folder + "render -q " + quoted(source.string()) + " " +
+                                    quoted((dir / "x.png").string()) + " --size 64x64 --sheet " +
+                                    quoted((dir / "sheet.png").string()) + " 2>&1");
+    if (run.exit_code == 0) {
+      ++drawn;
+      EXPECT_EQ(read_png(dir / "x.png").width, 64) << source;
+      continue;
+    }
+    const RunResult convert = run_shell(in_folder + "convert " + quoted(source.string()) + " " +
+                                        quoted((dir / "x.mdl").string()) + " 2>&1");
+    EXPECT_NE(convert.exit_code, 0) << source << " converts but does not render: " << run.output;
+    const std::string first_line = run.output.substr(0, run.output.find('\n'));
+    EXPECT_NE(convert.output.find(first_line), std::string::npos)
+        << source << "\nrender: " << run.output << "\nconvert: " << convert.output;
+  }
+  EXPECT_GT(drawn, sources.size() * 3 / 4);
+}
+
 } // namespace
 } // namespace gb::test
