@@ -98,9 +98,11 @@ void check_pose(const compiled::Model& model, const PoseChoice& pose, const std:
   const size_t families = model.skin_families.empty() ? 1 : model.skin_families.size();
   if (pose.skin < 0 || size_t(pose.skin) >= families)
     fail_in_file(source, "skin " + range_text(pose.skin, families));
-  size_t bodies = 1;
-  for (const compiled::BodyPart& part : model.body_parts)
-    bodies *= std::max<size_t>(1, part.models.size());
+  size_t bodies = 1; // saturated: a damaged file's counts must not wrap the product around
+  for (const compiled::BodyPart& part : model.body_parts) {
+    const size_t count = std::max<size_t>(1, part.models.size()), limit = size_t(1) << 30;
+    bodies = count > limit / bodies ? limit : bodies * count;
+  }
   if (pose.body < 0 || size_t(pose.body) >= bodies)
     fail_in_file(source, "body " + range_text(pose.body, bodies));
 }

@@ -61,7 +61,8 @@ std::vector<Row> sheet_rows(const compiled::Model& model) {
                 " fps",
             {},
             true};
-    for (int frame : {0, (seq.frame_count - 1) / 2, seq.frame_count - 1})
+    const int last = std::max(0, seq.frame_count - 1);
+    for (int frame : {0, last / 2, last})
       row.tiles.push_back(
           Tile{PoseChoice{int(s), frame, false, 0, 0}, "frame " + std::to_string(frame)});
     rows.push_back(std::move(row));
