@@ -90,6 +90,45 @@ TEST(BatchPreviews, PicturesAndAnIndexThatChromiumShows) {
   EXPECT_EQ(read_png(screenshot).width, 1200);
 }
 
+TEST(BatchPreviews, QcAndGlbOutputsShowTheModelTheInputBecomes) {
+  const fs::path dir = scratch_dir("batch_previews_kinds");
+  const fs::path in = dir / "in";
+  fs::create_directories(in);
+  fs::copy_file(source_dir() / "fixtures" / "blender" / "character.glb", in / "character.glb");
+  ASSERT_EQ(run_cli("batch -q --to qc --previews " + quoted(in.string()) + " " +
+                    quoted((dir / "qc").string()))
+                .exit_code,
+            0);
+  // A QC project per model: the picture goes beside its QC, drawn from the .mdl it compiles to.
+  const render::RgbaImage qc_picture = read_png(dir / "qc" / "character" / "character.preview.png");
+  EXPECT_EQ(qc_picture.width, 256);
+  fs::copy_file(source_dir() / "fixtures" / "crate" / "crate.qc", in / "crate.qc");
+  for (const char* file : {"crate.bmp", "crate_idle.smd", "crate_open.smd", "crate_ref.smd"})
+    fs::copy_file(source_dir() / "fixtures" / "crate" / file, in / file);
+  ASSERT_EQ(run_cli("batch -q --to glb --previews " + quoted(in.string()) + " " +
+                    quoted((dir / "glb").string()))
+                .exit_code,
+            0);
+  EXPECT_EQ(read_png(dir / "glb" / "crate.preview.png").pixels, [&] {
+    // The crate drawn by `render` (three-quarter, first sequence, 256x256) is the same picture.
+    EXPECT_EQ(run_cli("render -q " + quoted((in / "crate.qc").string()) + " " +
+                      quoted((dir / "crate.png").string()) + " --size 256x256")
+                  .exit_code,
+              0);
+    return read_png(dir / "crate.png").pixels;
+  }());
+  std::ifstream page(dir / "glb" / "index.html");
+  std::stringstream html;
+  html << page.rdbuf();
+  // fixtures/make_crate.py: 2 bones, 24 triangles, idle and open, one texture.
+  EXPECT_NE(html.str().find("<td>crate.qc</td><td class=\"reason\"></td><td class=\"n\">"),
+            std::string::npos);
+  EXPECT_NE(html.str().find("<td class=\"n\">2</td><td class=\"n\">24</td><td "
+                            "class=\"n\">2</td><td class=\"n\">1</td>"),
+            std::string::npos)
+      << html.str();
+}
+
 TEST(BatchPreviews, ADamagedPictureIsMarkedNotShown) {
   // The page's own check is what the Chromium test relies on: a thumbnail that cannot be
   // decoded must come out as not loaded.
