@@ -166,5 +166,35 @@ TEST(Render, BadOptionsAreRefusedWithTheirReason) {
   EXPECT_NE(bytes_of(qc).find("$modelname"), std::string::npos); // the QC is still there
 }
 
+TEST(Render, NeverWritesOverATextureItReads) {
+  const fs::path dir = scratch_dir("render_over_texture");
+  const fs::path blender = source_dir() / "fixtures" / "blender";
+  for (const char* file :
+       {"character_separate.gltf", "character_separate.bin", "character_skin.png"})
+    fs::copy_file(blender / file, dir / file);
+  const std::string texture = bytes_of(dir / "character_skin.png");
+  const RunResult gltf = run_cli("render -q " + quoted((dir / "character_separate.gltf").string()) +
+                                 " " + quoted((dir / "character_skin.png").string()));
+  EXPECT_EQ(gltf.exit_code, 1) << gltf.output;
+  EXPECT_NE(gltf.output.find("is a file this command reads"), std::string::npos) << gltf.output;
+  EXPECT_EQ(bytes_of(dir / "character_skin.png"), texture);
+  // An SMD's texture is found beside it with a picture's extension.
+  std::ofstream(dir / "box.smd") << "version 1\nnodes\n0 \"root\" -1\nend\nskeleton\ntime 0\n"
+                                    "0 0 0 0 0 0 0\nend\ntriangles\nskin\n"
+                                    "0 0 0 0 0 -1 0 0 0\n0 8 0 0 0 -1 0 1 0\n"
+                                    "0 8 0 8 0 -1 0 1 1\nend\n";
+  fs::copy_file(dir / "character_skin.png", dir / "skin.png");
+  const RunResult smd = run_cli("render -q " + quoted((dir / "box.smd").string()) + " " +
+                                quoted((dir / "skin.png").string()));
+  EXPECT_EQ(smd.exit_code, 1) << smd.output;
+  EXPECT_EQ(bytes_of(dir / "skin.png"), texture);
+  // A new picture beside them is fine, and so is drawing it again over itself.
+  for (int run = 0; run < 2; ++run)
+    EXPECT_EQ(run_cli("render -q " + quoted((dir / "box.smd").string()) + " " +
+                      quoted((dir / "box.png").string()))
+                  .exit_code,
+              0);
+}
+
 } // namespace
 } // namespace gb::test
