@@ -207,6 +207,9 @@ void run_render(const RenderRequest& request) {
   pose.frame = request.frame, pose.skin = request.skin, pose.body = request.body;
   pose.bind = request.bind;
   render::check_pose(model, pose, source);
+  if (model.body_parts.empty() && !request.quiet) // a texture-only model: an empty picture
+    std::fprintf(stderr, "warning: %s: the model has no body parts to draw\n",
+                 escape_control_characters(source).c_str());
   render::Style style;
   style.background = background;
   style.lit = !request.unlit;
