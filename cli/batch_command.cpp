@@ -46,6 +46,11 @@ int run_batch(const BatchRequest& request) {
   if (const std::string problem = folder_relation_problem(request.in_dir, request.out_dir);
       !problem.empty())
     fail_in_file(request.in_dir.string(), problem);
+  if (request.to == "mdl" || request.to == "qc") { // once, not once per file
+    ConvertRequest options = request.convert;
+    options.input = request.in_dir;
+    check_target_options(options);
+  }
   const TreeListing listing = list_tree(request.in_dir, request.out_dir);
   std::vector<std::string> notes = remove_stale_temporaries(request.out_dir);
   notes.insert(notes.begin(), listing.notes.begin(), listing.notes.end());

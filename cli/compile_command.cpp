@@ -2,7 +2,6 @@
 
 #include "core/files.h"
 #include "core/strings.h"
-#include "formats/mdl/mdl_layout.h"
 #include "importers/qc/qc_reader.h"
 
 #include <cstdio>
@@ -33,7 +32,7 @@ std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& ou
 fs::path run_compile(const CompileRequest& request) {
   FilesReadLog read(request.qc.string()); // the QC, its includes, SMDs and BMPs: never written over
   QcReadOptions qc_options;
-  qc_options.max_triangles_per_mesh = mdl::kMaxTriangles; // refused as the SMD is read
+  qc_options.max_triangles_per_mesh = size_t(request.options.limits.triangles); // as read
   Scene scene = read_qc(request.qc, qc_options);
   CompileOptions options = request.options;
   options.source_name = request.qc.string();

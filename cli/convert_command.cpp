@@ -2,6 +2,7 @@
 
 #include "cli/compile_command.h"
 #include "cli/load_scene.h"
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/linear_movement.h"
@@ -11,7 +12,6 @@
 #include "exporters/mdl/fit_animation.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "exporters/qc/qc_writer.h"
-#include "formats/mdl/mdl_layout.h"
 #include "importers/bmp/bmp_reader.h"
 #include "importers/image/image_reader.h"
 #include "importers/qc/qc_fragment.h"
@@ -68,17 +68,29 @@ fs::path fragment_path(const ConvertRequest& request) {
   return fs::is_regular_file(beside, ec) ? beside : fs::path();
 }
 
-// glTF / FBX / OBJ scene -> what the compiler and the engine accept.
-void prepare_modern_scene(Scene& scene, const ConvertRequest& request,
-                          std::vector<std::string>& messages) {
+const EngineLimits& target_limits(const ConvertRequest& request) {
+  Target target;
+  if (!parse_target(request.target, &target))
+    fail_in_file(request.input.string(), "unknown --target '" + request.target + "'");
+  return engine_limits(target);
+}
+
+GoldsrcOptions goldsrc_options(const ConvertRequest& request) {
   GoldsrcOptions options;
   options.source = request.input.string();
+  options.limits = target_limits(request);
   options.max_bones = request.max_bones;
   options.rebind.method = parse_rebind_method(request.rebind);
   options.rebind.helper_step = request.helper_step;
   options.textures.max_size = request.max_texture;
   options.motion = parse_motion_mode(request.motion);
-  GoldsrcReport report = prepare_for_goldsrc(scene, options);
+  return options;
+}
+
+// glTF / FBX / OBJ scene -> what the compiler and the engine accept.
+void prepare_modern_scene(Scene& scene, const ConvertRequest& request,
+                          std::vector<std::string>& messages) {
+  GoldsrcReport report = prepare_for_goldsrc(scene, goldsrc_options(request));
   for (std::string& line : report.lines) messages.push_back(request.input.string() + ": " + line);
   const fs::path fragment = fragment_path(request);
   if (!fragment.empty()) {
@@ -128,16 +140,24 @@ void prepare_smd_scene(Scene& scene, const ConvertRequest& request,
 CompileOptions compile_options(const ConvertRequest& request) {
   CompileOptions options;
   options.source_name = request.input.string();
+  options.limits = target_limits(request);
   return options;
 }
 
 } // namespace
+
+void check_target_options(const ConvertRequest& request) {
+  check_goldsrc_options(goldsrc_options(request));
+}
 
 fs::path run_convert(const ConvertRequest& request) {
   std::string kind;
   const fs::path output = output_path(request, &kind);
   std::vector<std::string> local_messages;
   std::vector<std::string>& messages = request.messages ? *request.messages : local_messages;
+  const bool to_goldsrc = kind == "mdl" || kind == "qc";
+  const bool prepared = is_modern_format(request.input) || extension_of(request.input) == ".smd";
+  if (to_goldsrc && prepared) check_target_options(request); // before reading anything
   LoadOptions load;
   load.metres_per_unit = request.scale;
   load.fps = request.fps;
@@ -146,14 +166,14 @@ fs::path run_convert(const ConvertRequest& request) {
   // The input, companions, textures, the fragment: never written over.
   FilesReadLog read(request.input.string());
   load.max_pixels = uint64_t(request.max_megapixels) << 20;
-  if (kind == "mdl") load.max_triangles_per_mesh = mdl::kMaxTriangles;
+  if (kind == "mdl") load.max_triangles_per_mesh = size_t(target_limits(request).triangles);
   Scene scene = load_scene(request.input, load);
   // What the readers changed, dropped or could not use (vertex colours, morph targets, the up
   // axis, a missing texture become a plain base colour...).
   for (const std::string& warning : scene.warnings) messages.push_back("warning: " + warning);
-  if ((kind == "mdl" || kind == "qc") && is_modern_format(request.input))
+  if (to_goldsrc && is_modern_format(request.input))
     prepare_modern_scene(scene, request, messages);
-  else if ((kind == "mdl" || kind == "qc") && extension_of(request.input) == ".smd")
+  else if (to_goldsrc && extension_of(request.input) == ".smd")
     prepare_smd_scene(scene, request, messages);
   refuse_output_over_input(output, read.files(), request.input.string());
   if (kind == "glb" || kind == "gltf") {

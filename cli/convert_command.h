@@ -20,8 +20,9 @@ struct ConvertRequest {
   std::string up = "y"; // glTF files' up axis: y (glTF's rule) or z (Blender, "+Y Up" unticked)
   std::string rebind = "helpers"; // max-weight | min-error | helpers
   float helper_step = 0.25f;
+  std::string target = "goldsrc"; // --target: goldsrc | xash (core/engine_limits.h)
   int max_texture = 512;
-  int max_bones = 127;
+  int max_bones = 0;                   // 0: the target's (127 for goldsrc, 128 for xash)
   std::string motion = "auto";         // root travel: auto | keep | none (root_motion.h)
   std::string fit_animation = "split"; // a clip over the 16-bit offsets: split | resample
   int max_megapixels = int(kDefaultMaxModelPixels >>
@@ -40,6 +41,10 @@ struct ConvertRequest {
 // Returns the main file written. Throws gb::Error, also when an output would be a file the
 // conversion read (the input, a companion, a texture, the QC fragment).
 std::filesystem::path run_convert(const ConvertRequest& request);
+
+// Throws gb::Error naming `request.input` when the options ask for what the target cannot
+// hold (`--max-texture 1024` for goldsrc, an unknown target): checked before any file is read.
+void check_target_options(const ConvertRequest& request);
 
 // MODEL.mdl -> OUTDIR/<model>.qc with its reference and animation SMDs and 8-bit BMPs, laid out
 // so that `goldbridge compile OUTDIR/<model>.qc` gives back an equivalent model. Returns the QC.

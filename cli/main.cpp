@@ -7,6 +7,7 @@
 #include "cli/info.h"
 #include "cli/load_scene.h"
 #include "core/child_process.h"
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/temp_files.h"
@@ -30,6 +31,14 @@ int run_info(const std::string& input, bool json) {
   return 0;
 }
 
+// --target: the engine whose limits the model is fitted to and checked against.
+void add_target_option(CLI::App* app, std::string& target) {
+  app->add_option("--target", target,
+                  "Engine the model is for: goldsrc (Valve's studiomdl limits, default) or xash "
+                  "(Xash3D FWGS: 16384 vertices per submodel, 256 sequences and textures...)")
+      ->check(CLI::IsMember({gb::kGoldsrcLimits.name, gb::kXashLimits.name}));
+}
+
 // The options `convert` and `batch` share: how a model is converted.
 void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
   app->add_option("--scale", request.scale,
@@ -48,10 +57,13 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
   app->add_option("--helper-step", request.helper_step,
                   "Weight ratio step that groups vertices for helper bones (0.25)")
       ->check(CLI::Range(0.01f, 1.0f));
-  app->add_option("--max-texture", request.max_texture, "Largest texture side (512)")
+  add_target_option(app, request.target);
+  app->add_option("--max-texture", request.max_texture,
+                  "Largest texture side (512; at most 512 for goldsrc, 4096 for xash)")
       ->check(CLI::Range(8, 4096));
-  app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
-      ->check(CLI::Range(1, 127));
+  app->add_option("--max-bones", request.max_bones,
+                  "Bone limit to fit (default: the target's, 127 goldsrc, 128 xash)")
+      ->check(CLI::Range(1, 128));
   app->add_option("--motion", request.motion,
                   "Root travel of a looping clip: auto (extract as LX LY), keep, none (remove)")
       ->check(CLI::IsMember({"auto", "keep", "none"}));
@@ -111,6 +123,8 @@ int main(int argc, char** argv) {
   compile->add_option("-t,--texture", replacements,
                       "Replace textures: NEW (all) or NEW=OLD (studiomdl -t)");
   compile->add_flag("-q,--quiet", compile_request.quiet, "Print nothing but errors");
+  std::string compile_target = gb::kGoldsrcLimits.name;
+  add_target_option(compile, compile_target);
   add_input_size_option(compile, max_input_size);
 
   gb::cli::ConvertRequest convert_request;
@@ -175,6 +189,9 @@ int main(int argc, char** argv) {
     }
     if (*compile) {
       if (!compile_output.empty()) compile_request.output = compile_output;
+      gb::Target target = gb::Target::GoldSrc;
+      gb::parse_target(compile_target, &target);
+      compile_request.options.limits = gb::engine_limits(target);
       for (const std::string& r : replacements) {
         size_t eq = r.find('=');
         if (eq == std::string::npos)

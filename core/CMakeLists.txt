@@ -9,6 +9,7 @@ add_library(goldbridge_core STATIC
   linear_movement.cpp
   math.cpp
   scene.cpp
+  submodel_counts.cpp
   strings.cpp
   temp_files.cpp
 )

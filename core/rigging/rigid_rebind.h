@@ -9,6 +9,7 @@
 //    every other vertex takes its MinError bone.
 #pragma once
 
+#include "core/engine_limits.h"
 #include "core/rigging/skinning.h"
 #include "core/scene.h"
 
@@ -21,7 +22,7 @@ enum class RebindMethod { MaxWeight, MinError, Helpers };
 struct RebindOptions {
   RebindMethod method = RebindMethod::Helpers;
   float helper_step = 0.25f; // --helper-step: weight ratios are rounded to multiples of this
-  int max_bones = 128;       // total bone budget the helpers must stay within
+  int max_bones = kGoldsrcLimits.bones; // total bone budget the helpers must stay within
 };
 
 struct RebindReport {

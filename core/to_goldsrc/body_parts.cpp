@@ -1,39 +1,33 @@
 #include "core/to_goldsrc/body_parts.h"
 
 #include "core/error.h"
+#include "core/math.h"
+#include "core/submodel_counts.h"
 #include "core/to_goldsrc/safe_names.h"
 
-#include <set>
-#include <tuple>
+#include <cstdint>
 
 namespace gb {
 namespace {
 
-using Key = std::tuple<int, float, float, float>; // bone and a vector, compared exactly
-
-// Counts of unique vertices and normals of a growing submodel.
-struct SubmodelCounter {
-  std::set<Key> positions, normals;
-  size_t triangles = 0;
-
-  bool fits_with(const Triangle& t, const SubmodelLimits& limits) const {
-    size_t new_positions = 0, new_normals = 0;
-    for (const Vertex& v : t.corners) {
-      new_positions += !positions.count(key(v.bone, v.position));
-      new_normals += !normals.count(key(v.bone, v.normal));
+// Bone-local corners of a mesh's triangles, in the bind pose the compiler will use.
+struct LocalCorners {
+  BoneFrames frames;
+  explicit LocalCorners(const Scene& scene, const Mesh& mesh)
+      : frames(bone_frames(mesh.bind_pose.size() == scene.bones.size()
+                               ? world_matrices(scene.bones, mesh.bind_pose)
+                               : rest_world_matrices(scene.bones))) {}
+  // False when a corner names no bone of the frames: the compiler reports that mesh itself.
+  bool of(const Triangle& t, SubmodelCounter::Corner (&out)[3]) const {
+    for (size_t i = 0; i < 3; ++i) {
+      const Vertex& v = t.corners[i];
+      if (v.bone < 0 || size_t(v.bone) >= frames.origin.size()) return false;
+      const glm::mat3& inv = frames.inverse_rotation[size_t(v.bone)];
+      out[i] = {v.bone, inv * (v.position - frames.origin[size_t(v.bone)]),
+                unit_normal(inv * v.normal)};
     }
-    return positions.size() + new_positions <= size_t(limits.vertices) &&
-           normals.size() + new_normals <= size_t(limits.vertices) &&
-           triangles + 1 <= size_t(limits.triangles);
+    return true;
   }
-  void add(const Triangle& t) {
-    for (const Vertex& v : t.corners) {
-      positions.insert(key(v.bone, v.position));
-      normals.insert(key(v.bone, v.normal));
-    }
-    ++triangles;
-  }
-  static Key key(int bone, const glm::vec3& v) { return {bone, v.x, v.y, v.z}; }
 };
 
 // Meshes grouped by identical bind pose, in order of first appearance.
@@ -54,16 +48,28 @@ std::vector<Mesh> merge_by_bind_pose(std::vector<Mesh> meshes, std::vector<std::
   return merged;
 }
 
-// Splits a mesh into pieces within the limits, keeping triangle order.
-std::vector<Mesh> split_to_limits(Mesh mesh, const SubmodelLimits& limits) {
+// Splits a mesh into pieces within the limits, keeping triangle order. Materials stand for
+// textures (two materials sharing a texture only make the count larger than the compiler's).
+std::vector<Mesh> split_to_limits(const Scene& scene, Mesh mesh, const EngineLimits& limits) {
   std::vector<Mesh> pieces;
+  const LocalCorners local(scene, mesh);
   SubmodelCounter counter;
+  size_t triangles = 0;
   for (const Triangle& t : mesh.triangles) {
-    if (pieces.empty() || !counter.fits_with(t, limits)) {
+    SubmodelCounter::Corner corners[3];
+    const bool known = local.of(t, corners);
+    const auto fits = [&] {
+      return triangles + 1 <= size_t(limits.triangles) &&
+             (!known || counter.add_within(t.material, corners, size_t(limits.vertices),
+                                           size_t(limits.normals)));
+    };
+    if (pieces.empty() || !fits()) {
       pieces.push_back(Mesh{mesh.name, {}, mesh.bind_pose});
       counter = SubmodelCounter{};
+      triangles = 0;
+      if (known) counter.add_within(t.material, corners, SIZE_MAX, SIZE_MAX);
     }
-    counter.add(t);
+    ++triangles;
     pieces.back().triangles.push_back(t);
   }
   if (pieces.size() > 1)
@@ -73,14 +79,14 @@ std::vector<Mesh> split_to_limits(Mesh mesh, const SubmodelLimits& limits) {
 
 } // namespace
 
-void build_body_parts(Scene& scene, const SubmodelLimits& limits, const std::string& source,
+void build_body_parts(Scene& scene, const EngineLimits& limits, const std::string& source,
                       std::vector<std::string>* report) {
   if (!scene.game.body_parts.empty()) return;
   std::vector<Mesh> submodels;
   for (Mesh& merged : merge_by_bind_pose(std::move(scene.meshes), report)) {
     const std::string name = merged.name;
     const size_t triangles = merged.triangles.size();
-    std::vector<Mesh> pieces = split_to_limits(std::move(merged), limits);
+    std::vector<Mesh> pieces = split_to_limits(scene, std::move(merged), limits);
     if (pieces.size() > 1 && report)
       report->push_back("mesh \"" + name + "\" (" + std::to_string(triangles) +
                         " triangles) split into " + std::to_string(pieces.size()) +

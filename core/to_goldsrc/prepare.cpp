@@ -1,5 +1,7 @@
 #include "core/to_goldsrc/prepare.h"
 
+#include "core/error.h"
+#include "core/textures/resize.h"
 #include "core/textures/vertex_colors.h"
 #include "core/to_goldsrc/bone_limit.h"
 #include "core/to_goldsrc/missing_uvs.h"
@@ -41,17 +43,40 @@ std::string rebind_line(const RebindReport& r, RebindMethod method) {
   return text;
 }
 
+int bone_budget(const GoldsrcOptions& options) {
+  return options.max_bones > 0 ? options.max_bones : options.limits.bones;
+}
+
 } // namespace
 
+void check_goldsrc_options(const GoldsrcOptions& options) {
+  const EngineLimits& limits = options.limits;
+  const int square = largest_square_texture(limits);
+  if (power_of_two_size(1 << 30, options.textures.max_size) > square)
+    fail_in_file(options.source, "--max-texture " + std::to_string(options.textures.max_size) +
+                                     ": " + limits.engine + " textures hold at most " +
+                                     std::to_string(limits.texture_bytes) +
+                                     " bytes with their palette, a square texture at most " +
+                                     std::to_string(square) + " x " + std::to_string(square) +
+                                     "; use " + std::to_string(square) +
+                                     " or less (or --target xash)");
+  if (bone_budget(options) > limits.bones)
+    fail_in_file(options.source, "--max-bones " + std::to_string(options.max_bones) + ": " +
+                                     limits.engine + " models hold at most " +
+                                     std::to_string(limits.bones) + " bones");
+}
+
 GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
+  check_goldsrc_options(options); // before any work: what the target refuses is refused now
   GoldsrcReport report;
+  const int max_bones = bone_budget(options);
   pose_every_bone(scene);
   drop_unused_bones(scene, &report.lines);
-  merge_bones_to_limit(scene, options.max_bones, options.source, &report.lines);
+  merge_bones_to_limit(scene, max_bones, options.source, &report.lines);
   report.skinned = has_split_weights(scene);
   if (report.skinned) {
     RebindOptions rebind = options.rebind;
-    rebind.max_bones = options.max_bones;
+    rebind.max_bones = max_bones;
     report.rebind = rebind_rigidly(scene, rebind);
     report.lines.push_back(rebind_line(report.rebind, rebind.method));
   }
@@ -59,7 +84,7 @@ GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
   bake_vertex_colors(scene, &report.lines); // GoldSrc has no vertex colours
   name_textures_for_goldsrc(scene);
   make_textures_indexed(scene, options.textures, &report.lines);
-  build_body_parts(scene, options.submodels, options.source, &report.lines);
+  build_body_parts(scene, options.limits, options.source, &report.lines);
   add_sequences_for_animations(scene, &report.lines, options.motion);
   return report;
 }

@@ -6,6 +6,7 @@
 // Every change is reported; nothing is silent.
 #pragma once
 
+#include "core/engine_limits.h"
 #include "core/rigging/rigid_rebind.h"
 #include "core/scene.h"
 #include "core/textures/scene_textures.h"
@@ -18,11 +19,10 @@
 namespace gb {
 
 struct GoldsrcOptions {
-  // studiomdl stops at 128 bones (the engine's MAXSTUDIOBONES), so 127 reach the model.
-  int max_bones = 127;
+  EngineLimits limits = kGoldsrcLimits; // --target: the engine the model is for
+  int max_bones = 0;                    // --max-bones; 0: the target's (limits.bones)
   RebindOptions rebind;
   TextureOptions textures;
-  SubmodelLimits submodels;
   MotionMode motion = MotionMode::Auto; // --motion: what happens to root travel
   std::string source;                   // the input file, for messages
 };
@@ -32,6 +32,10 @@ struct GoldsrcReport {
   RebindReport rebind;
   bool skinned = false; // some vertex had more than one weight
 };
+
+// Throws gb::Error before any work when the options ask for what the target cannot hold
+// (a --max-texture whose square textures exceed its texture budget, more bones than it has).
+void check_goldsrc_options(const GoldsrcOptions& options);
 
 GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options);
 

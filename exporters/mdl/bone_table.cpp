@@ -120,10 +120,10 @@ std::array<float, 6> default_value(const Scene& scene, int bone, const MeshUse* 
 }
 
 void check_bone_count(const CompileOptions& options, size_t count) {
-  if (count > size_t(mdl::kMaxCompiledBones))
+  if (count > size_t(options.limits.bones))
     fail_in_file(options.source_name, "model uses " + std::to_string(count) +
                                           " bones, the engine allows " +
-                                          std::to_string(mdl::kMaxCompiledBones) +
+                                          std::to_string(options.limits.bones) +
                                           ": remove unused bones or split the model");
 }
 

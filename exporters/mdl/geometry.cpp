@@ -4,117 +4,33 @@
 // Vertex merge decision: Valve truncates bone-local positions to 0.01 and merges within 0.001,
 // which moves every vertex by up to 0.01 units. We keep full float precision and merge a vertex
 // into the first earlier one with the same bone and every coordinate within
-// kVertexMergeDistance (0.001), so a stored vertex is at most 0.001 units from any source
-// corner it stands for - far inside the 0.05 pose tolerance - and identical source corners
-// always merge. A spatial hash keeps this linear in the corner count.
+// kVertexMergeDistance (0.001, core/submodel_counts.h, the rule core fits body parts by), so a
+// stored vertex is at most 0.001 units from any source corner it stands for - far inside the 0.05
+// pose tolerance - and identical source corners always merge. A spatial hash keeps this linear in
+// the corner count.
 #include "core/error.h"
 #include "core/math.h"
+#include "core/submodel_counts.h"
 #include "exporters/mdl/geometry_steps.h"
 #include "formats/mdl/mdl_layout.h"
-
-#include <cmath>
-#include <map>
-#include <unordered_map>
 
 namespace gb::compile {
 namespace {
 
-struct Cell {
-  int bone;
-  int64_t x, y, z;
-  bool operator==(const Cell&) const = default;
-};
-
-struct CellHash {
-  size_t operator()(const Cell& c) const {
-    uint64_t h = uint64_t(c.bone) * 0x9E3779B97F4A7C15ull;
-    for (int64_t v : {c.x, c.y, c.z}) h = (h ^ uint64_t(v)) * 0x100000001B3ull;
-    return size_t(h ^ (h >> 29));
-  }
-};
-
-class VertexPool {
-public:
-  explicit VertexPool(compiled::SubModel& out) : out_(out) {}
-
-  int add(uint8_t bone, const glm::vec3& p) {
-    const Cell home = cell(bone, p);
-    int found = -1;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = cells_.find({bone, home.x + dx, home.y + dy, home.z + dz});
-          if (it == cells_.end()) continue;
-          for (int i : it->second)
-            if ((found < 0 || i < found) && close(out_.vertices[size_t(i)], p)) found = i;
-        }
-    if (found >= 0) return found;
-    out_.vertices.push_back(p);
-    out_.vertex_bones.push_back(bone);
-    cells_[home].push_back(int(out_.vertices.size()) - 1);
-    return int(out_.vertices.size()) - 1;
-  }
-
-private:
-  static Cell cell(int bone, const glm::vec3& p) {
-    auto q = [](float v) { return int64_t(std::floor(double(v) / kVertexMergeDistance)); };
-    return {bone, q(p.x), q(p.y), q(p.z)};
-  }
-  static bool close(const glm::vec3& a, const glm::vec3& b) {
-    return std::fabs(a.x - b.x) <= kVertexMergeDistance &&
-           std::fabs(a.y - b.y) <= kVertexMergeDistance &&
-           std::fabs(a.z - b.z) <= kVertexMergeDistance;
-  }
-
-  compiled::SubModel& out_;
-  std::unordered_map<Cell, std::vector<int>, CellHash> cells_;
-};
-
-// Normals of one mesh (same texture); merged per bone when the angle is below the threshold.
-struct MeshNormals {
-  std::vector<glm::vec3> normals;
-  std::vector<uint8_t> bones;
-  std::map<int, std::vector<int>> by_bone;
-
-  int add(uint8_t bone, const glm::vec3& n, float min_dot) {
-    std::vector<int>& list = by_bone[bone];
-    for (int i : list)
-      if (glm::dot(normals[size_t(i)], n) > min_dot) return i; // first kept unchanged
-    normals.push_back(n);
-    bones.push_back(bone);
-    list.push_back(int(normals.size()) - 1);
-    return int(normals.size()) - 1;
-  }
-};
-
 struct MeshBuild {
   int texture = 0;
-  MeshNormals normals;
+  NormalPool normals;
   std::vector<StoredTriangle> triangles;
 };
 
 // Bone frames of the pose the mesh was authored in (its own SMD skeleton).
-struct BindFrames {
-  std::vector<glm::mat3> inverse_rotation;
-  std::vector<glm::vec3> origin;
-};
-
-BindFrames bind_frames(const Scene& scene, const Mesh& mesh, const std::string& where) {
-  std::vector<glm::mat4> world;
+BoneFrames bind_frames(const Scene& scene, const Mesh& mesh, const std::string& where) {
   if (mesh.bind_pose.size() == scene.bones.size())
-    world = world_matrices(scene.bones, mesh.bind_pose);
-  else if (mesh.bind_pose.empty())
-    world = rest_world_matrices(scene.bones);
-  else
-    fail_in_file(where, "mesh '" + mesh.name + "' has a bind pose of " +
-                            std::to_string(mesh.bind_pose.size()) + " bones but the scene has " +
-                            std::to_string(scene.bones.size()));
-  BindFrames frames;
-  for (const glm::mat4& m : world) {
-    frames.inverse_rotation.push_back(glm::transpose(glm::mat3(m)));
-    frames.origin.push_back(glm::vec3(m[3]));
-  }
-  return frames;
+    return bone_frames(world_matrices(scene.bones, mesh.bind_pose));
+  if (mesh.bind_pose.empty()) return bone_frames(rest_world_matrices(scene.bones));
+  fail_in_file(where, "mesh '" + mesh.name + "' has a bind pose of " +
+                          std::to_string(mesh.bind_pose.size()) + " bones but the scene has " +
+                          std::to_string(scene.bones.size()));
 }
 
 void fail_limit(const std::string& where, const std::string& smd, const std::string& what,
@@ -129,19 +45,20 @@ public:
                   const TextureTable& textures, const compiled::Model& model,
                   const CompileOptions& options)
       : scene_(scene), bm_(bm), bones_(bones), textures_(textures), model_(model),
-        where_(options.source_name), vertices_(out_),
-        min_dot_(float(
-            std::cos(double(options.normal_merge_degrees) * 3.14159265358979323846 / 180.0))) {}
+        where_(options.source_name), limits_(options.limits),
+        normal_merge_degrees_(options.normal_merge_degrees) {}
 
   compiled::SubModel build() {
     out_.name = bm_.name;
     const Mesh& mesh = scene_.meshes[size_t(bm_.mesh)];
-    if (mesh.triangles.size() > size_t(mdl::kMaxTriangles))
-      fail_limit(where_, bm_.name, "triangles", mesh.triangles.size(), mdl::kMaxTriangles,
+    if (mesh.triangles.size() > size_t(limits_.triangles))
+      fail_limit(where_, bm_.name, "triangles", mesh.triangles.size(), limits_.triangles,
                  "split it into several $body parts");
     frames_ = bind_frames(scene_, mesh, where_);
     for (const Triangle& tri : mesh.triangles) add_triangle(tri);
     check_counts();
+    out_.vertices = vertices_.positions();
+    out_.vertex_bones.assign(vertices_.bones().begin(), vertices_.bones().end());
     finish_meshes();
     return std::move(out_);
   }
@@ -156,8 +73,7 @@ private:
                                " that has no texture");
     for (MeshBuild& m : meshes_)
       if (m.texture == tex) return m;
-    meshes_.push_back({});
-    meshes_.back().texture = tex;
+    meshes_.push_back({tex, NormalPool(normal_merge_degrees_), {}});
     return meshes_.back();
   }
 
@@ -184,29 +100,28 @@ private:
       const uint8_t bone = compiled_bone(v.bone);
       const glm::mat3& inv = frames_.inverse_rotation[size_t(v.bone)];
       const glm::vec3 local = bm_.scale * (inv * (v.position - frames_.origin[size_t(v.bone)]));
-      glm::vec3 normal = inv * v.normal;
-      const float len = glm::length(normal);
-      normal = len > 1e-12f ? normal / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      const glm::vec3 normal = unit_normal(inv * v.normal);
       // MDL triangles are clockwise: reverse the corners unless the body says `reverse`.
       const int slot = bm_.reverse ? i : 2 - i;
       stored[size_t(slot)] = {int16_t(vertices_.add(bone, local)),
-                              int16_t(mesh.normals.add(bone, normal, min_dot_)),
-                              texels[size_t(i)][0], texels[size_t(i)][1]};
+                              int16_t(mesh.normals.add(bone, normal)), texels[size_t(i)][0],
+                              texels[size_t(i)][1]};
     }
     mesh.triangles.push_back(stored);
   }
 
+  // Counted as core counts them when it fits body parts (core/submodel_counts.h).
   void check_counts() const {
-    if (out_.vertices.size() > size_t(mdl::kMaxVertices))
-      fail_limit(where_, bm_.name, "unique vertices", out_.vertices.size(), mdl::kMaxVertices,
+    if (vertices_.size() > size_t(limits_.vertices))
+      fail_limit(where_, bm_.name, "unique vertices", vertices_.size(), limits_.vertices,
                  "split it into several $body parts or simplify it");
     size_t normals = 0;
-    for (const MeshBuild& m : meshes_) normals += m.normals.normals.size();
-    if (normals > size_t(mdl::kMaxVertices))
-      fail_limit(where_, bm_.name, "unique normals", normals, mdl::kMaxVertices,
+    for (const MeshBuild& m : meshes_) normals += m.normals.size();
+    if (normals > size_t(limits_.normals))
+      fail_limit(where_, bm_.name, "unique normals", normals, limits_.normals,
                  "split it, smooth it, or raise the normal-merge angle (-a)");
-    if (meshes_.size() > size_t(mdl::kMaxMeshes))
-      fail_limit(where_, bm_.name, "meshes (textures)", meshes_.size(), mdl::kMaxMeshes,
+    if (meshes_.size() > size_t(limits_.meshes))
+      fail_limit(where_, bm_.name, "meshes (textures)", meshes_.size(), limits_.meshes,
                  "use fewer textures");
   }
 
@@ -214,15 +129,16 @@ private:
   void finish_meshes() {
     for (MeshBuild& m : meshes_) {
       const int16_t base = int16_t(out_.normals.size());
-      out_.normals.insert(out_.normals.end(), m.normals.normals.begin(), m.normals.normals.end());
-      out_.normal_bones.insert(out_.normal_bones.end(), m.normals.bones.begin(),
-                               m.normals.bones.end());
+      out_.normals.insert(out_.normals.end(), m.normals.normals().begin(),
+                          m.normals.normals().end());
+      out_.normal_bones.insert(out_.normal_bones.end(), m.normals.bones().begin(),
+                               m.normals.bones().end());
       for (StoredTriangle& tri : m.triangles)
         for (Corner& c : tri) c.normal = int16_t(c.normal + base);
       compiled::Mesh mesh;
       mesh.skin_ref = m.texture;
       mesh.triangle_count = int(m.triangles.size());
-      mesh.normal_count = int(m.normals.normals.size());
+      mesh.normal_count = int(m.normals.size());
       mesh.commands = build_strips(m.triangles);
       out_.meshes.push_back(std::move(mesh));
     }
@@ -234,25 +150,26 @@ private:
   const TextureTable& textures_;
   const compiled::Model& model_;
   std::string where_;
+  const EngineLimits& limits_;
+  float normal_merge_degrees_;
   compiled::SubModel out_;
   VertexPool vertices_;
-  float min_dot_;
-  BindFrames frames_;
+  BoneFrames frames_;
   std::vector<MeshBuild> meshes_;
 };
 
 void check_body_limits(const Scene& scene, const CompileOptions& options) {
   const auto& parts = scene.game.body_parts;
-  if (parts.size() > size_t(mdl::kMaxBodyParts))
+  if (parts.size() > size_t(options.limits.body_parts))
     fail_in_file(options.source_name, "the model has " + std::to_string(parts.size()) +
                                           " body parts, the limit is " +
-                                          std::to_string(mdl::kMaxBodyParts));
+                                          std::to_string(options.limits.body_parts));
   size_t models = 0;
   for (const BodyPart& part : parts) models += part.models.size();
-  if (models > size_t(mdl::kMaxModels))
+  if (models > size_t(options.limits.models))
     fail_in_file(options.source_name, "the model has " + std::to_string(models) +
                                           " body models in total, the limit is " +
-                                          std::to_string(mdl::kMaxModels) +
+                                          std::to_string(options.limits.models) +
                                           "; use fewer $bodygroup entries");
   for (const BodyPart& part : parts)
     for (const BodyModel& bm : part.models)

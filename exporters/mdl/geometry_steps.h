@@ -7,7 +7,7 @@
 //    Exception: CHROME textures are stored as Valve stores them, the 64x64 window the engine's
 //    generated chrome coordinates address, with s = 0, t = 63 (§11.7).
 //  - Vertices keep full float precision; duplicates (same bone, every coordinate within
-//    kVertexMergeDistance) are merged, the first one kept.
+//    kVertexMergeDistance, core/submodel_counts.h) are merged, the first one kept.
 #pragma once
 
 #include "core/scene.h"
@@ -22,8 +22,6 @@ namespace gb::compile {
 
 using Corner = compiled::TriangleCommand::Corner;
 using StoredTriangle = std::array<Corner, 3>; // corners in stored (engine, clockwise) order
-
-constexpr float kVertexMergeDistance = 0.001f; // per coordinate, bone-local units
 
 // Two corners are the same only if every field is (§14).
 inline bool same_corner(const Corner& a, const Corner& b) {

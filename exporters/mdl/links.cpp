@@ -73,10 +73,10 @@ void compile_controllers(const Scene& scene, const BoneTable& table, const Compi
     model.bones[size_t(out.bone)].controller[size_t(slot)] = int(model.controllers.size());
     model.controllers.push_back(out);
   }
-  if (model.controllers.size() > size_t(mdl::kMaxControllers))
+  if (model.controllers.size() > size_t(options.limits.controllers))
     fail_in_file(options.source_name, "model has " + std::to_string(model.controllers.size()) +
                                           " controllers, the engine allows " +
-                                          std::to_string(mdl::kMaxControllers) +
+                                          std::to_string(options.limits.controllers) +
                                           ": remove controllers");
 }
 
@@ -93,10 +93,10 @@ void compile_attachments(const Scene& scene, const BoneTable& table, const Compi
     model.attachments.push_back(out);
   }
   const size_t count = model.attachments.size();
-  if (count > size_t(mdl::kMaxAttachments))
+  if (count > size_t(options.limits.attachments))
     fail_in_file(options.source_name,
                  "model has " + std::to_string(count) + " attachments, the engine allows " +
-                     std::to_string(mdl::kMaxAttachments) + ": remove attachments");
+                     std::to_string(options.limits.attachments) + ": remove attachments");
   if (count > kSdkClientAttachments && messages)
     messages->push_back("model has " + std::to_string(count) +
                         " attachments: the Half-Life SDK client stops above 4 (Xash allows 64)");

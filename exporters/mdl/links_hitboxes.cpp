@@ -88,10 +88,10 @@ void compile_hitboxes(const Scene& scene, const BoneTable& table, const CompileO
     explicit_hitboxes(scene, table, options, model);
   else
     automatic_hitboxes(groups, model);
-  if (model.hitboxes.size() > size_t(mdl::kMaxHitboxes))
+  if (model.hitboxes.size() > size_t(options.limits.hitboxes))
     fail_in_file(options.source_name,
                  "model has " + std::to_string(model.hitboxes.size()) + " hitboxes, Xash allows " +
-                     std::to_string(mdl::kMaxHitboxes) + ": remove $hbox lines");
+                     std::to_string(options.limits.hitboxes) + ": remove $hbox lines");
   if (options.print_hitboxes && messages && scene.game.hitboxes.empty())
     for (const compiled::Hitbox& box : model.hitboxes) messages->push_back(hbox_line(box, model));
 }

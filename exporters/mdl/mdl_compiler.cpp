@@ -38,27 +38,31 @@ void check_count(const CompileOptions& options, size_t count, int limit, const s
 }
 
 void check_model_limits(const compiled::Model& model, const CompileOptions& options) {
-  check_count(options, model.bones.size(), mdl::kMaxCompiledBones, "bones", "remove unused bones");
-  check_count(options, model.sequences.size(), mdl::kMaxSequences, "sequences", "remove sequences");
-  check_count(options, model.controllers.size(), mdl::kMaxControllers, "bone controllers",
+  check_count(options, model.bones.size(), options.limits.bones, "bones", "remove unused bones");
+  check_count(options, model.sequences.size(), options.limits.sequences, "sequences",
+              "remove sequences");
+  check_count(options, model.controllers.size(), options.limits.controllers, "bone controllers",
               "remove $controller lines");
-  check_count(options, model.attachments.size(), mdl::kMaxAttachments, "attachments",
+  check_count(options, model.attachments.size(), options.limits.attachments, "attachments",
               "remove $attachment lines");
-  check_count(options, model.hitboxes.size(), mdl::kMaxHitboxes, "hitboxes", "remove $hbox lines");
-  check_count(options, model.sequence_groups.size(), mdl::kMaxSequenceGroups, "sequence groups",
-              "use fewer $sequencegroup lines or a larger $sequencegroupsize");
-  check_count(options, size_t(std::max(0, model.transition_nodes)), mdl::kMaxTransitionNodes,
+  check_count(options, model.hitboxes.size(), options.limits.hitboxes, "hitboxes",
+              "remove $hbox lines");
+  check_count(options, model.sequence_groups.size(), options.limits.sequence_groups,
+              "sequence groups", "use fewer $sequencegroup lines or a larger $sequencegroupsize");
+  check_count(options, size_t(std::max(0, model.transition_nodes)), options.limits.transition_nodes,
               "transition nodes", "renumber the nodes");
-  check_count(options, model.skin_families.size(), mdl::kMaxSkinFamilies, "skin families",
+  check_count(options, model.skin_families.size(), options.limits.skin_families, "skin families",
               "use fewer $texturegroup families");
   for (const compiled::Sequence& seq : model.sequences) {
     const std::string which = "in sequence '" + seq.name + "'";
-    check_count(options, seq.events.size(), mdl::kMaxEvents, "events " + which, "remove events");
-    check_count(options, seq.pivots.size(), mdl::kMaxPivots, "pivots " + which, "remove pivots");
-    check_count(options, seq.blends.size(), mdl::kMaxBlends, "blends " + which,
+    check_count(options, seq.events.size(), options.limits.events, "events " + which,
+                "remove events");
+    check_count(options, seq.pivots.size(), options.limits.pivots, "pivots " + which,
+                "remove pivots");
+    check_count(options, seq.blends.size(), options.limits.blends, "blends " + which,
                 "use fewer blend SMDs");
-    check_count(options, size_t(std::max(0, seq.frame_count)), mdl::kMaxFrames, "frames " + which,
-                "split the animation");
+    check_count(options, size_t(std::max(0, seq.frame_count)), options.limits.frames,
+                "frames " + which, "split the animation");
     const size_t offset = compile::largest_channel_offset(seq, model.bones.size());
     if (options.check_channel_offsets && offset > compile::kMaxChannelOffset)
       fail_in_file(options.source_name,

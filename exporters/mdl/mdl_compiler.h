@@ -2,6 +2,7 @@
 // where the notes recommend it (§17).
 #pragma once
 
+#include "core/engine_limits.h"
 #include "core/scene.h"
 #include "formats/mdl/compiled_model.h"
 
@@ -20,6 +21,7 @@ struct CompileOptions {
   // Refuse a sequence whose channel streams cannot all start within the format's 16-bit
   // offsets; compile_model_fitting (fit_animation.h) turns it off while it fits them.
   bool check_channel_offsets = true;
+  EngineLimits limits = kGoldsrcLimits; // --target: the engine the model is for
 };
 
 // Checks every engine limit first; throws gb::Error naming the SMD or texture, the count, the

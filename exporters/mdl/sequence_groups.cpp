@@ -1,5 +1,6 @@
 // Sequence groups (studiomdl-behaviour.md §13, mdl-v10.md §7): explicit $sequencegroup labels
 // or automatic packing under $sequencegroupsize / -g.
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "exporters/mdl/sequence_steps.h"
 #include "formats/mdl/mdl_layout.h"
@@ -64,10 +65,10 @@ size_t explicit_groups(const Scene& scene, compiled::Model& model) {
 }
 
 void check_group_count(const Scene& scene, size_t count) {
-  if (count > size_t(mdl::kMaxSequenceGroups))
+  if (count > size_t(kGoldsrcLimits.sequence_groups))
     fail_in_file(scene.game.model_name,
                  "model uses " + std::to_string(count) + " sequence groups, the engine allows " +
-                     std::to_string(mdl::kMaxSequenceGroups) +
+                     std::to_string(kGoldsrcLimits.sequence_groups) +
                      ": raise $sequencegroupsize or merge $sequencegroup sections");
 }
 

@@ -10,24 +10,24 @@ namespace gb::compile {
 namespace {
 
 void check_sequence_count(const Scene& scene, const CompileOptions& options) {
-  if (scene.game.sequences.size() > size_t(mdl::kMaxSequences))
+  if (scene.game.sequences.size() > size_t(options.limits.sequences))
     fail_in_file(options.source_name, "model has " + std::to_string(scene.game.sequences.size()) +
                                           " sequences, the engine allows " +
-                                          std::to_string(mdl::kMaxSequences) +
+                                          std::to_string(options.limits.sequences) +
                                           ": remove sequences or split the model");
 }
 
 void check_event_counts(const Sequence& sequence, const CompileOptions& options) {
-  if (sequence.events.size() > size_t(mdl::kMaxEvents))
-    fail_in_file(options.source_name, "sequence \"" + sequence.name + "\" has " +
-                                          std::to_string(sequence.events.size()) +
-                                          " events, the engine allows " +
-                                          std::to_string(mdl::kMaxEvents) + ": remove events");
-  if (sequence.pivots.size() > size_t(mdl::kMaxPivots))
-    fail_in_file(options.source_name, "sequence \"" + sequence.name + "\" has " +
-                                          std::to_string(sequence.pivots.size()) +
-                                          " pivots, the engine allows " +
-                                          std::to_string(mdl::kMaxPivots) + ": remove pivots");
+  if (sequence.events.size() > size_t(options.limits.events))
+    fail_in_file(options.source_name,
+                 "sequence \"" + sequence.name + "\" has " +
+                     std::to_string(sequence.events.size()) + " events, the engine allows " +
+                     std::to_string(options.limits.events) + ": remove events");
+  if (sequence.pivots.size() > size_t(options.limits.pivots))
+    fail_in_file(options.source_name,
+                 "sequence \"" + sequence.name + "\" has " +
+                     std::to_string(sequence.pivots.size()) + " pivots, the engine allows " +
+                     std::to_string(options.limits.pivots) + ": remove pivots");
 }
 
 // An absolute SMD frame made relative to the first stored frame, clamped into the sequence

@@ -1,5 +1,6 @@
 // Reading a sequence's animations into compiled-bone order (studiomdl-behaviour.md §6
 // "skeleton in an animation SMD", §8.5, §10.1).
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "core/math.h"
 #include "exporters/mdl/sequence_steps.h"
@@ -48,10 +49,10 @@ void check_sequence_shape(const Sequence& sequence, const std::string& file) {
   if (sequence.blends.empty())
     fail_in_file(file,
                  "sequence \"" + sequence.name + "\" has no animation: give at least one SMD");
-  if (sequence.blends.size() > size_t(mdl::kMaxBlends))
+  if (sequence.blends.size() > size_t(kGoldsrcLimits.blends))
     fail_in_file(file, "sequence \"" + sequence.name + "\" has " +
                            std::to_string(sequence.blends.size()) + " blends, the engine allows " +
-                           std::to_string(mdl::kMaxBlends) + ": remove blend animations");
+                           std::to_string(kGoldsrcLimits.blends) + ": remove blend animations");
 }
 
 FrameRange sequence_range(const Animation& animation, const Sequence& sequence,
@@ -62,9 +63,9 @@ FrameRange sequence_range(const Animation& animation, const Sequence& sequence,
                            "\" has no frame within the frame range " +
                            std::to_string(sequence.frame_start) + ".." +
                            std::to_string(sequence.frame_end));
-  if (range.count() > mdl::kMaxFrames)
+  if (range.count() > kGoldsrcLimits.frames)
     fail_in_file(file, "sequence \"" + sequence.name + "\" has " + std::to_string(range.count()) +
-                           " frames, the engine allows " + std::to_string(mdl::kMaxFrames) +
+                           " frames, the engine allows " + std::to_string(kGoldsrcLimits.frames) +
                            ": shorten it with `frame start end` or split it");
   return range;
 }

@@ -1,6 +1,7 @@
 // compiled::Model -> bytes of name.mdl, nameT.mdl and nameNN.mdl, in the layout of
 // mdl-v10.md §14: every struct zeroed before it is filled, every block 4-byte aligned, header
 // `length` exact, pixel data last, sound fields and every field Valve leaves unset at 0.
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "exporters/mdl/anim_offsets.h"
 #include "exporters/mdl/mdl_compiler.h"
@@ -66,10 +67,10 @@ std::vector<compiled::SequenceGroup> groups_of(const compiled::Model& model) {
 }
 
 void check_groups(const compiled::Model& model, size_t group_count) {
-  if (group_count > size_t(mdl::kMaxSequenceGroups))
+  if (group_count > size_t(kGoldsrcLimits.sequence_groups))
     fail_in_file(model.name, std::to_string(group_count) +
                                  " sequence groups, engines load at most " +
-                                 std::to_string(mdl::kMaxSequenceGroups));
+                                 std::to_string(kGoldsrcLimits.sequence_groups));
   for (const compiled::Sequence& seq : model.sequences)
     if (seq.group < 0 || size_t(seq.group) >= group_count)
       fail_in_file(model.name, "sequence '" + seq.name + "' is in group " +

@@ -117,12 +117,19 @@ void check_image(const Source& src, const Material& material, const CompileOptio
     fail_in_file(file, "texture '" + src.name + "' has inconsistent size " +
                            std::to_string(img.width) + "x" + std::to_string(img.height));
   const long long bytes = (long long)img.width * img.height + 768;
-  if (bytes > mdl::kMaxTextureBytes)
+  const EngineLimits& limits = options.limits;
+  if (bytes > limits.texture_bytes)
     fail_in_file(file, "texture '" + src.name + "' is " + std::to_string(img.width) + "x" +
                            std::to_string(img.height) + " = " + std::to_string(bytes) +
                            " bytes with its palette, above the limit of " +
-                           std::to_string(mdl::kMaxTextureBytes) +
-                           " (640*480); scale the image down");
+                           std::to_string(limits.texture_bytes) +
+                           (limits.texture_bytes == 640 * 480 ? " (640*480)" : "") +
+                           "; scale the image down");
+  if (img.width > limits.texture_side || img.height > limits.texture_side)
+    fail_in_file(file, "texture '" + src.name + "' is " + std::to_string(img.width) + "x" +
+                           std::to_string(img.height) + ", " + limits.engine + " loads at most " +
+                           std::to_string(limits.texture_side) +
+                           " texels a side; scale the image down");
 }
 
 compiled::Texture make_texture(const Scene& scene, const Material& material,
@@ -171,10 +178,11 @@ void build_skin_families(const Scene& scene, const TextureTable& table, compiled
     return;
   }
   const TextureGroup& group = groups[0];
-  if (group.families.size() > size_t(mdl::kMaxSkinFamilies))
-    fail_in_file(source_of(options),
-                 "$texturegroup " + group.name + " has " + std::to_string(group.families.size()) +
-                     " skin families, the limit is " + std::to_string(mdl::kMaxSkinFamilies));
+  if (group.families.size() > size_t(options.limits.skin_families))
+    fail_in_file(source_of(options), "$texturegroup " + group.name + " has " +
+                                         std::to_string(group.families.size()) +
+                                         " skin families, the limit is " +
+                                         std::to_string(options.limits.skin_families));
   // Columns: every texture a mesh can reference (all of them but replacement-only ones at the
   // end), at least up to the slots of the first family.
   int refs = 0;
@@ -214,10 +222,10 @@ TextureTable compile_textures(const Scene& scene, const CompileOptions& options,
                               compiled::Model& model, std::vector<std::string>* messages) {
   const std::vector<uint8_t> used = materials_in_use(scene);
   const auto count = std::count(used.begin(), used.end(), uint8_t(1));
-  if (count > mdl::kMaxTextures)
+  if (count > options.limits.textures)
     fail_in_file(source_of(options),
                  "the model uses " + std::to_string(count) + " textures, the limit is " +
-                     std::to_string(mdl::kMaxTextures) + "; merge textures into atlases");
+                     std::to_string(options.limits.textures) + "; merge textures into atlases");
   TextureTable table;
   table.material_to_texture.assign(scene.materials.size(), -1);
   model.textures.clear();

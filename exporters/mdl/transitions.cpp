@@ -3,6 +3,7 @@
 // largest *entry* node (routes into exit-only nodes beyond it are dropped), a node's route to
 // itself is never filled, node N is never tried as an intermediate step, and the routes a pass
 // finds are used only from the next pass on.
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "exporters/mdl/sequence_steps.h"
 #include "formats/mdl/mdl_layout.h"
@@ -59,9 +60,10 @@ void build_transition_table(compiled::Model& model) {
     nodes = std::max(nodes, sequence.entry_node);
     largest = std::max({largest, sequence.entry_node, sequence.exit_node});
   }
-  if (largest > mdl::kMaxTransitionNodes)
+  if (largest > kGoldsrcLimits.transition_nodes)
     fail_in_file(model.name, "a sequence uses transition node " + std::to_string(largest) +
-                                 ", the engine allows " + std::to_string(mdl::kMaxTransitionNodes) +
+                                 ", the engine allows " +
+                                 std::to_string(kGoldsrcLimits.transition_nodes) +
                                  ": renumber the nodes");
   Routes routes;
   routes.size = largest;

@@ -16,28 +16,9 @@ constexpr int32_t kIdentStudio = 0x54534449;   // "IDST": main and texture files
 constexpr int32_t kIdentSequence = 0x51534449; // "IDSQ": sequence-group files
 constexpr int32_t kVersion = 10;
 
-// Engine limits (mdl-v10.md §15); Valve's compiler fails at 128 bones, so at most 127.
-constexpr int kMaxBones = 128;
-constexpr int kMaxCompiledBones = 127;
-constexpr int kMaxVertices = 2048; // per model, also normals
-constexpr int kMaxTriangles = 20000;
-constexpr int kMaxSequences = 2048;
-constexpr int kMaxTextures = 100;
-constexpr int kMaxModels = 32; // in total
-constexpr int kMaxBodyParts = 32;
-constexpr int kMaxBlends = 16;
-constexpr int kMaxFrames = 2048;
-constexpr int kMaxMeshes = 256;
-constexpr int kMaxEvents = 1023;
-constexpr int kMaxPivots = 255;
-constexpr int kMaxControllers = 8;
-constexpr int kMaxAttachments = 64; // Xash; the SDK client allows 4
-constexpr int kMaxSkinFamilies = 32;
-constexpr int kMaxTransitionNodes = 100;
+// The engines' limits are in core/engine_limits.h (per target); this is the format's own bound:
+// studiomdl's strips and fans hold at most 127 corners (mdl-v10.md §15).
 constexpr int kMaxStripLength = 127;
-constexpr int kMaxSequenceGroups = 16;
-constexpr int kMaxHitboxes = 128;
-constexpr int kMaxTextureBytes = 640 * 480; // width * height + 768 palette bytes
 
 // Name field sizes.
 constexpr int kShortName = 32; // bones, attachments, sequence labels, sequence-group labels

@@ -2,6 +2,7 @@
 // transition table (mdl-v10.md §6-§9, §13).
 #include "importers/mdl/mdl_parts.h"
 
+#include "core/engine_limits.h"
 #include "formats/mdl/anim_decode.h"
 
 namespace gb::mdl_read {
@@ -121,10 +122,10 @@ compiled::Sequence read_sequence(const Bytes& file, const mdl::Header& h, size_t
     seq.blend_start[a] = d.blendstart[a];
     seq.blend_end[a] = d.blendend[a];
   }
-  if (d.numblends < 1 || d.numblends > mdl::kMaxBlends)
+  if (d.numblends < 1 || d.numblends > kGoldsrcLimits.blends)
     file.fail(GB_SEQ_FIELD(numblends).at, "sequence " + label + ": numblends " +
                                               std::to_string(d.numblends) + " is not in 1.." +
-                                              std::to_string(mdl::kMaxBlends));
+                                              std::to_string(kGoldsrcLimits.blends));
   if (d.seqgroup < 0 || d.seqgroup >= h.numseqgroups)
     file.fail(GB_SEQ_FIELD(seqgroup).at, "sequence " + label + ": seqgroup " +
                                              std::to_string(d.seqgroup) + " does not exist (" +

@@ -1,6 +1,7 @@
 #include "tests/convert_to_hl/convert_support.h"
 
 #include "cli/load_scene.h"
+#include "core/engine_limits.h"
 #include "core/file_source.h"
 #include "core/math.h"
 #include "exporters/mdl/mdl_compiler.h"
@@ -134,7 +135,7 @@ static bool power_of_two(int n) {
 }
 
 void check_game_ready(const Conversion& c, int max_texture) {
-  EXPECT_LE(c.model.bones.size(), size_t(mdl::kMaxCompiledBones));
+  EXPECT_LE(c.model.bones.size(), size_t(kGoldsrcLimits.bones));
   EXPECT_LE(c.model.bones.size(), c.prepared.bones.size());
   for (const compiled::Texture& t : c.model.textures) {
     EXPECT_TRUE(power_of_two(t.width) && power_of_two(t.height))
@@ -143,7 +144,7 @@ void check_game_ready(const Conversion& c, int max_texture) {
   }
   for (const compiled::BodyPart& part : c.model.body_parts)
     for (const compiled::SubModel& sub : part.models)
-      EXPECT_LE(sub.vertices.size(), size_t(mdl::kMaxVertices)) << sub.name;
+      EXPECT_LE(sub.vertices.size(), size_t(kGoldsrcLimits.vertices)) << sub.name;
   const size_t animations = std::max<size_t>(1, c.source.animations.size());
   ASSERT_EQ(c.model.sequences.size(), animations);
   for (size_t s = 0; s < c.source.animations.size(); ++s)

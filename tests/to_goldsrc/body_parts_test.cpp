@@ -47,7 +47,7 @@ TEST(BodyParts, MeshesSharingABindPoseBecomeOneSubmodel) {
   const std::vector<BonePose> bind{scene.bones[0].rest, scene.bones[1].rest};
   scene.meshes = {quads_mesh("Body Mesh", 10, 0, bind), quads_mesh("hat", 5, 1, bind)};
   std::vector<std::string> report;
-  build_body_parts(scene, {}, "x.glb", &report);
+  build_body_parts(scene, kGoldsrcLimits, "x.glb", &report);
   ASSERT_EQ(scene.meshes.size(), 1u);
   EXPECT_EQ(scene.meshes[0].triangles.size(), 30u);
   ASSERT_EQ(scene.game.body_parts.size(), 1u);
@@ -61,7 +61,7 @@ TEST(BodyParts, DifferentBindPosesGetTheirOwnBodyPart) {
   std::vector<BonePose> other{scene.bones[0].rest, {{0, 0, 7}, {}}};
   scene.meshes = {quads_mesh("a", 2, 0, {scene.bones[0].rest, scene.bones[1].rest}),
                   quads_mesh("a", 2, 1, other)};
-  build_body_parts(scene, {}, "x.glb", nullptr);
+  build_body_parts(scene, kGoldsrcLimits, "x.glb", nullptr);
   ASSERT_EQ(scene.game.body_parts.size(), 2u);
   EXPECT_EQ(scene.game.body_parts[1].name, "body2");
   EXPECT_EQ(scene.game.body_parts[1].models[0].name, "a_2") << "SMD names must not collide";
@@ -71,7 +71,7 @@ TEST(BodyParts, SplitsAtTheVertexLimitAndKeepsEveryTriangle) {
   Scene scene = scene_with_bones();
   scene.meshes = {quads_mesh("big", 1500, 0, {scene.bones[0].rest, scene.bones[1].rest})};
   std::vector<std::string> report;
-  build_body_parts(scene, {}, "x.glb", &report);
+  build_body_parts(scene, kGoldsrcLimits, "x.glb", &report);
   ASSERT_EQ(scene.meshes.size(), 3u); // 6000 unique vertices, 2048 per submodel
   size_t triangles = 0;
   for (const Mesh& mesh : scene.meshes) {
@@ -88,7 +88,7 @@ TEST(BodyParts, SplitsAtTheVertexLimitAndKeepsEveryTriangle) {
 TEST(BodyParts, TooManyBodyPartsIsAClearError) {
   Scene scene = scene_with_bones();
   scene.meshes = {quads_mesh("big", 1500, 0, {scene.bones[0].rest, scene.bones[1].rest})};
-  SubmodelLimits limits;
+  EngineLimits limits = kGoldsrcLimits;
   limits.body_parts = 2;
   try {
     build_body_parts(scene, limits, "big.glb", nullptr);
@@ -103,7 +103,7 @@ TEST(BodyParts, ExistingBodyPartsAreKept) {
   Scene scene = scene_with_bones();
   scene.meshes = {quads_mesh("a", 1, 0, {})};
   scene.game.body_parts = {{"studio", {{"a", 0}}}};
-  build_body_parts(scene, {}, "x.qc", nullptr);
+  build_body_parts(scene, kGoldsrcLimits, "x.qc", nullptr);
   EXPECT_EQ(scene.game.body_parts[0].name, "studio");
 }
 
