@@ -80,6 +80,7 @@ GoldsrcOptions goldsrc_options(const ConvertRequest& request) {
   options.source = request.input.string();
   options.limits = target_limits(request);
   options.max_bones = request.max_bones;
+  options.max_triangles = request.max_triangles;
   options.rebind.method = parse_rebind_method(request.rebind);
   options.rebind.helper_step = request.helper_step;
   options.textures.max_size = request.max_texture;
@@ -166,7 +167,10 @@ fs::path run_convert(const ConvertRequest& request) {
   // The input, companions, textures, the fragment: never written over.
   FilesReadLog read(request.input.string());
   load.max_pixels = uint64_t(request.max_megapixels) << 20;
-  if (kind == "mdl") load.max_triangles_per_mesh = size_t(target_limits(request).triangles);
+  // Compiled as they are (QC, MDL): a mesh over the submodel limit is refused as it is read.
+  // A mesh convert fits (lone SMD, glTF...) is simplified or split instead.
+  if (kind == "mdl" && !prepared)
+    load.max_triangles_per_mesh = size_t(target_limits(request).triangles);
   Scene scene = load_scene(request.input, load);
   // What the readers changed, dropped or could not use (vertex colours, morph targets, the up
   // axis, a missing texture become a plain base colour...).

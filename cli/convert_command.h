@@ -22,8 +22,9 @@ struct ConvertRequest {
   float helper_step = 0.25f;
   std::string target = "goldsrc"; // --target: goldsrc | xash (core/engine_limits.h)
   int max_texture = 512;
-  int max_bones = 0;                   // 0: the target's (127 for goldsrc, 128 for xash)
-  std::string motion = "auto";         // root travel: auto | keep | none (root_motion.h)
+  int max_bones = 0;           // 0: the target's (127 for goldsrc, 128 for xash)
+  size_t max_triangles = 0;    // --max-triangles: simplify above it; 0: what the target always fits
+  std::string motion = "auto"; // root travel: auto | keep | none (root_motion.h)
   std::string fit_animation = "split"; // a clip over the 16-bit offsets: split | resample
   int max_megapixels = int(kDefaultMaxModelPixels >>
                            20); // --max-pixels: all source textures of one model, in 2^20 pixels

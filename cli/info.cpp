@@ -1,5 +1,6 @@
 #include "cli/info.h"
 
+#include "cli/info_preflight.h"
 #include "cli/load_scene.h"
 #include "core/strings.h"
 
@@ -117,17 +118,21 @@ Json describe_scene(const Scene& scene, const std::string& file) {
 }
 
 // Names are the file's own bytes: a newline or an escape sequence in one must not fake lines.
-Json describe_file(const std::string& file) {
+Json describe_file(const std::string& file, const std::string& target) {
   LoadOptions options;
   size_t smd_triangles = 0;
   const bool smd = extension_of(file) == ".smd";
-  if (smd) options.triangle_count = &smd_triangles;
+  if (smd && target.empty()) options.triangle_count = &smd_triangles;
   const Scene scene = load_scene(file, options);
   Json description = describe_scene(scene, file);
-  if (smd && !description["meshes"].empty()) {
+  if (smd && target.empty() && !description["meshes"].empty()) {
     description["triangle_count"] = smd_triangles;
     description["meshes"][0]["triangles"] = smd_triangles; // an SMD has one mesh
   }
+  Target engine;
+  if (parse_target(target, &engine))
+    description["preflight"] =
+        describe_preflight(scene, engine_limits(engine), smd || is_modern_format(file));
   return description;
 }
 
@@ -190,6 +195,7 @@ std::string format_description(const Json& d) {
                        ", controllers: " + std::to_string(d["controllers"].get<size_t>()) +
                        ", attachments: " + std::to_string(d["attachments"].get<size_t>()) +
                        ", hitboxes: " + std::to_string(d["hitboxes"].get<size_t>()));
+  if (d.contains("preflight")) out += format_preflight(d["preflight"]);
   if (!d["warnings"].empty()) {
     append_line(out, "  warnings: " + std::to_string(d["warnings"].size()));
     for (const auto& w : d["warnings"]) append_line(out, "    " + w.get<std::string>());

@@ -20,8 +20,8 @@
 
 namespace {
 
-int run_info(const std::string& input, bool json) {
-  auto description = gb::cli::describe_file(input);
+int run_info(const std::string& input, bool json, const std::string& target) {
+  auto description = gb::cli::describe_file(input, target);
   if (json) // names that are not UTF-8 are written with U+FFFD, not refused
     std::printf(
         "%s\n",
@@ -64,6 +64,10 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
   app->add_option("--max-bones", request.max_bones,
                   "Bone limit to fit (default: the target's, 127 goldsrc, 128 xash)")
       ->check(CLI::Range(1, 128));
+  app->add_option("--max-triangles", request.max_triangles,
+                  "Simplify the meshes (meshoptimizer) when the model has more triangles "
+                  "(default: what the target always fits, 21824 goldsrc, 174752 xash)")
+      ->check(CLI::Range(size_t(1), size_t(1) << 30));
   app->add_option("--motion", request.motion,
                   "Root travel of a looping clip: auto (extract as LX LY), keep, none (remove)")
       ->check(CLI::IsMember({"auto", "keep", "none"}));
@@ -102,6 +106,11 @@ int main(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("info", "Show what a model, SMD, QC or texture holds");
   info->add_option("file", info_input, "Input file (.qc .smd .bmp .mdl)")->required();
   info->add_flag("--json", info_json, "Print JSON instead of text");
+  std::string info_target;
+  info->add_option("--target", info_target,
+                   "Also print the pre-flight for an engine: each of its limits the model "
+                   "exceeds and what convert or compile would do (goldsrc or xash)")
+      ->check(CLI::IsMember({gb::kGoldsrcLimits.name, gb::kXashLimits.name}));
   add_input_size_option(info, max_input_size);
 
   gb::cli::CompileRequest compile_request;
@@ -176,7 +185,7 @@ int main(int argc, char** argv) {
 
   gb::set_max_input_size(max_input_size);
   try {
-    if (*info) return run_info(info_input, info_json);
+    if (*info) return run_info(info_input, info_json, info_target);
     if (*batch) return gb::cli::run_batch(batch_request);
     if (*convert) {
       gb::cli::run_convert(convert_request);

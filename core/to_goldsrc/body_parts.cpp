@@ -79,6 +79,23 @@ std::vector<Mesh> split_to_limits(const Scene& scene, Mesh mesh, const EngineLim
 
 } // namespace
 
+SubmodelCount count_submodel(const Scene& scene, const Mesh& mesh, const EngineLimits& limits) {
+  SubmodelCount count;
+  const LocalCorners local(scene, mesh);
+  SubmodelCounter counter;
+  for (const Triangle& t : mesh.triangles) {
+    SubmodelCounter::Corner corners[3];
+    if (local.of(t, corners)) counter.add_within(t.material, corners, SIZE_MAX, SIZE_MAX);
+  }
+  count.vertices = counter.vertices();
+  count.normals = counter.normals();
+  count.triangles = mesh.triangles.size();
+  if (count.vertices > size_t(limits.vertices) || count.normals > size_t(limits.normals) ||
+      count.triangles > size_t(limits.triangles))
+    count.pieces = split_to_limits(scene, mesh, limits).size();
+  return count;
+}
+
 void build_body_parts(Scene& scene, const EngineLimits& limits, const std::string& source,
                       std::vector<std::string>* report) {
   if (!scene.game.body_parts.empty()) return;

@@ -20,4 +20,11 @@ namespace gb {
 void build_body_parts(Scene& scene, const EngineLimits& limits, const std::string& source,
                       std::vector<std::string>* report);
 
+// The counts the compiler would reach for `mesh` as one submodel (core/submodel_counts.h), and
+// how many body parts build_body_parts would split it into for `limits`: for `info --target`.
+struct SubmodelCount {
+  size_t vertices = 0, normals = 0, triangles = 0, pieces = 1;
+};
+SubmodelCount count_submodel(const Scene& scene, const Mesh& mesh, const EngineLimits& limits);
+
 } // namespace gb

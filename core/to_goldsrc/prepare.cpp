@@ -6,6 +6,7 @@
 #include "core/to_goldsrc/bone_limit.h"
 #include "core/to_goldsrc/missing_uvs.h"
 #include "core/to_goldsrc/sequences_from_animations.h"
+#include "core/to_goldsrc/simplify.h"
 #include "core/to_goldsrc/texture_names.h"
 
 #include <cstdio>
@@ -73,6 +74,10 @@ GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
   pose_every_bone(scene);
   drop_unused_bones(scene, &report.lines);
   merge_bones_to_limit(scene, max_bones, options.source, &report.lines);
+  // Before rebinding: it then works on the kept vertices, each with its source weights.
+  simplify_to_budget(
+      scene, options.max_triangles ? options.max_triangles : default_max_triangles(options.limits),
+      &report.lines);
   report.skinned = has_split_weights(scene);
   if (report.skinned) {
     RebindOptions rebind = options.rebind;

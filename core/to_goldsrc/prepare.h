@@ -21,6 +21,7 @@ namespace gb {
 struct GoldsrcOptions {
   EngineLimits limits = kGoldsrcLimits; // --target: the engine the model is for
   int max_bones = 0;                    // --max-bones; 0: the target's (limits.bones)
+  size_t max_triangles = 0; // --max-triangles; 0: default_max_triangles(limits) (simplify.h)
   RebindOptions rebind;
   TextureOptions textures;
   MotionMode motion = MotionMode::Auto; // --motion: what happens to root travel
