@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/temp_files.h"
+#include "core/to_goldsrc/simplify.h"
 #include "importers/assimp/assimp_guard.h"
 
 #include <CLI/CLI.hpp>
@@ -31,11 +32,20 @@ int run_info(const std::string& input, bool json, const std::string& target) {
   return 0;
 }
 
+// "N goldsrc, M xash": a limit of each target, for the help texts.
+template <typename Limit> std::string per_target(Limit limit) {
+  return std::to_string(limit(gb::kGoldsrcLimits)) + " goldsrc, " +
+         std::to_string(limit(gb::kXashLimits)) + " xash";
+}
+
 // --target: the engine whose limits the model is fitted to and checked against.
 void add_target_option(CLI::App* app, std::string& target) {
   app->add_option("--target", target,
                   "Engine the model is for: goldsrc (Valve's studiomdl limits, default) or xash "
-                  "(Xash3D FWGS: 16384 vertices per submodel, 256 sequences and textures...)")
+                  "(Xash3D FWGS: " +
+                      std::to_string(gb::kXashLimits.vertices) + " vertices per submodel, " +
+                      std::to_string(gb::kXashLimits.sequences) + " sequences and " +
+                      std::to_string(gb::kXashLimits.textures) + " textures...)")
       ->check(CLI::IsMember({gb::kGoldsrcLimits.name, gb::kXashLimits.name}));
 }
 
@@ -59,14 +69,17 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
       ->check(CLI::Range(0.01f, 1.0f));
   add_target_option(app, request.target);
   app->add_option("--max-texture", request.max_texture,
-                  "Largest texture side (512; at most 512 for goldsrc, 4096 for xash)")
-      ->check(CLI::Range(8, 4096));
+                  "Largest texture side (512; at most " + per_target(gb::largest_square_texture) +
+                      ")")
+      ->check(CLI::Range(8, 8192));
   app->add_option("--max-bones", request.max_bones,
-                  "Bone limit to fit (default: the target's, 127 goldsrc, 128 xash)")
+                  "Bone limit to fit (default: the target's, " +
+                      per_target([](const gb::EngineLimits& l) { return l.bones; }) + ")")
       ->check(CLI::Range(1, 128));
   app->add_option("--max-triangles", request.max_triangles,
                   "Simplify the meshes (meshoptimizer) when the model has more triangles "
-                  "(default: what the target always fits, 21824 goldsrc, 174752 xash)")
+                  "(default: what the target always fits, " +
+                      per_target(gb::default_max_triangles) + ")")
       ->check(CLI::Range(size_t(1), size_t(1) << 30));
   app->add_option("--motion", request.motion,
                   "Root travel of a looping clip: auto (extract as LX LY), keep, none (remove)")
