@@ -167,9 +167,9 @@ fs::path run_convert(const ConvertRequest& request) {
   // The input, companions, textures, the fragment: never written over.
   FilesReadLog read(request.input.string());
   load.max_pixels = uint64_t(request.max_megapixels) << 20;
-  // Compiled as they are (QC, MDL): a mesh over the submodel limit is refused as it is read.
-  // A mesh convert fits (lone SMD, glTF...) is simplified or split instead.
-  if (kind == "mdl" && !prepared)
+  // A mesh over the submodel limit is refused as it is read (a memory budget on hostile input),
+  // unless --max-triangles asks convert to simplify a high-poly source it fits (SMD, glTF...).
+  if (kind == "mdl" && !(prepared && request.max_triangles > 0))
     load.max_triangles_per_mesh = size_t(target_limits(request).triangles);
   Scene scene = load_scene(request.input, load);
   // What the readers changed, dropped or could not use (vertex colours, morph targets, the up
