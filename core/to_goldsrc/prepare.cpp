@@ -48,6 +48,29 @@ int bone_budget(const GoldsrcOptions& options) {
   return options.max_bones > 0 ? options.max_bones : options.limits.bones;
 }
 
+std::string xash_hint(const EngineLimits& limits) {
+  return limits.texture_bytes < kXashLimits.texture_bytes ? " (or --target xash)" : "";
+}
+
+// An 8-bit texture (a BMP, a Half-Life model's texture) keeps its size, so one the target cannot
+// hold is refused now rather than by the compiler once everything else is done.
+void check_kept_textures(const Scene& scene, const GoldsrcOptions& options) {
+  const EngineLimits& limits = options.limits;
+  for (const Material& material : scene.materials) {
+    if (material.image < 0 || size_t(material.image) >= scene.images.size()) continue;
+    const Image& image = scene.images[size_t(material.image)];
+    if (image.format != PixelFormat::Indexed8) continue;
+    const long long bytes = (long long)image.width * image.height + 768;
+    if (bytes > limits.texture_bytes || image.width > limits.texture_side ||
+        image.height > limits.texture_side)
+      fail_in_file(options.source,
+                   "texture '" + image.name + "' is " + std::to_string(image.width) + "x" +
+                       std::to_string(image.height) + " 8-bit, kept at its size, and " +
+                       limits.engine + " holds at most " + std::to_string(limits.texture_bytes) +
+                       " bytes with the palette; scale it down" + xash_hint(limits));
+  }
+}
+
 } // namespace
 
 void check_goldsrc_options(const GoldsrcOptions& options) {
@@ -59,8 +82,8 @@ void check_goldsrc_options(const GoldsrcOptions& options) {
                                      std::to_string(limits.texture_bytes) +
                                      " bytes with their palette, a square texture at most " +
                                      std::to_string(square) + " x " + std::to_string(square) +
-                                     "; use " + std::to_string(square) +
-                                     " or less (or --target xash)");
+                                     "; use " + std::to_string(square) + " or less" +
+                                     xash_hint(limits));
   if (bone_budget(options) > limits.bones)
     fail_in_file(options.source, "--max-bones " + std::to_string(options.max_bones) + ": " +
                                      limits.engine + " models hold at most " +
@@ -69,6 +92,7 @@ void check_goldsrc_options(const GoldsrcOptions& options) {
 
 GoldsrcReport prepare_for_goldsrc(Scene& scene, const GoldsrcOptions& options) {
   check_goldsrc_options(options); // before any work: what the target refuses is refused now
+  check_kept_textures(scene, options);
   GoldsrcReport report;
   const int max_bones = bone_budget(options);
   pose_every_bone(scene);

@@ -105,6 +105,33 @@ TEST(Targets, TextureSizeBeyondTheTargetIsRefusedBeforeAnyWork) {
   EXPECT_THROW(check_goldsrc_options(options), Error); // 128 bones: studiomdl stops there
 }
 
+TEST(Targets, AKeptEightBitTextureOverTheTargetIsRefusedBeforeAnyWork) {
+  Scene scene = grid_scene(2);
+  Image image;
+  image.name = "big.bmp";
+  image.width = image.height = 1024;
+  image.pixels.assign(size_t(1024) * 1024, 0);
+  scene.images = {image};
+  Material material;
+  material.name = "big";
+  material.image = 0;
+  scene.materials = {material};
+  GoldsrcOptions options;
+  options.source = "model.smd";
+  const Scene before = scene;
+  try {
+    prepare_for_goldsrc(scene, options);
+    FAIL() << "a 1024 x 1024 8-bit texture accepted for goldsrc";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("big.bmp' is 1024x1024"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(scene == before) << "work was done before the refusal";
+  options.limits = kXashLimits;
+  prepare_for_goldsrc(scene, options);
+  EXPECT_EQ(scene.images.size(), 1u);
+  EXPECT_EQ(scene.images[0].width, 1024);
+}
+
 TEST(Targets, ProfilesHoldTheirEnginesNumbers) {
   EXPECT_EQ(largest_square_texture(kGoldsrcLimits), 512);
   EXPECT_EQ(largest_square_texture(kXashLimits), 8192);
