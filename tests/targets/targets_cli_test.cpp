@@ -3,6 +3,7 @@
 // input is read; `info --target` prints the pre-flight.
 #include "cli/load_scene.h"
 #include "tests/support/test_support.h"
+#include "tests/targets/capsule_smd.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -65,6 +66,30 @@ TEST(TargetsCli, AMeshOver2048VerticesIsOneBodyPartUnderXashAndSplitUnderGoldsrc
               " --to mdl --target xash -j 1 --quiet");
   ASSERT_EQ(batch.exit_code, 0) << batch.output;
   EXPECT_EQ(body_parts_of(dir / "out" / "grid.mdl"), 1u);
+}
+
+TEST(TargetsCli, CompileTargetXashStoresWhatGoldsrcRefuses) {
+  const fs::path dir = test::scratch_dir("targets_compile");
+  test::Capsule capsule;
+  capsule.segments = 60;
+  capsule.rings = 60; // 7080 triangles, 3602 vertices in one submodel
+  ASSERT_EQ(test::write_capsule_smd(dir / "capsule.smd", capsule), 7080);
+  fs::copy_file(test::source_dir() / "fixtures" / "crate" / "crate.bmp", dir / "skin.bmp");
+  std::ofstream(dir / "capsule.qc") << "$modelname capsule.mdl\n$cd .\n$body body capsule\n"
+                                       "$sequence idle capsule\n";
+  const std::string qc = quoted((dir / "capsule.qc").string());
+  const test::RunResult goldsrc =
+      run_cli("compile " + qc + " -o " + quoted((dir / "goldsrc.mdl").string()));
+  EXPECT_EQ(goldsrc.exit_code, 1) << goldsrc.output;
+  EXPECT_NE(goldsrc.output.find("unique vertices, the engine limit is 2048"), std::string::npos)
+      << goldsrc.output;
+  EXPECT_FALSE(fs::exists(dir / "goldsrc.mdl"));
+  const test::RunResult xash =
+      run_cli("compile " + qc + " --target xash -o " + quoted((dir / "xash.mdl").string()));
+  ASSERT_EQ(xash.exit_code, 0) << xash.output;
+  const Scene model = cli::load_scene(dir / "xash.mdl");
+  ASSERT_EQ(model.meshes.size(), 1u);
+  EXPECT_EQ(model.meshes[0].triangles.size(), 7080u);
 }
 
 TEST(TargetsCli, MaxTextureOverTheTargetIsRefusedBeforeTheInputIsRead) {
