@@ -15,6 +15,7 @@ add_library(goldbridge_cli_commands STATIC
   compile_command.cpp
   convert_command.cpp
   info.cpp
+  info_preflight.cpp
   load_scene.cpp
   render_command.cpp
 )

@@ -8,9 +8,11 @@
 #include "cli/load_scene.h"
 #include "cli/render_command.h"
 #include "core/child_process.h"
+#include "core/engine_limits.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/temp_files.h"
+#include "core/to_goldsrc/simplify.h"
 #include "importers/assimp/assimp_guard.h"
 
 #include <CLI/CLI.hpp>
@@ -20,8 +22,8 @@
 
 namespace {
 
-int run_info(const std::string& input, bool json) {
-  auto description = gb::cli::describe_file(input);
+int run_info(const std::string& input, bool json, const std::string& target) {
+  auto description = gb::cli::describe_file(input, target);
   if (json) // names that are not UTF-8 are written with U+FFFD, not refused
     std::printf(
         "%s\n",
@@ -29,6 +31,23 @@ int run_info(const std::string& input, bool json) {
   else
     std::fputs(gb::cli::format_description(description).c_str(), stdout);
   return 0;
+}
+
+// "N goldsrc, M xash": a limit of each target, for the help texts.
+template <typename Limit> std::string per_target(Limit limit) {
+  return std::to_string(limit(gb::kGoldsrcLimits)) + " goldsrc, " +
+         std::to_string(limit(gb::kXashLimits)) + " xash";
+}
+
+// --target: the engine whose limits the model is fitted to and checked against.
+void add_target_option(CLI::App* app, std::string& target) {
+  app->add_option("--target", target,
+                  "Engine the model is for: goldsrc (Valve's studiomdl limits, default) or xash "
+                  "(Xash3D FWGS: " +
+                      std::to_string(gb::kXashLimits.vertices) + " vertices per submodel, " +
+                      std::to_string(gb::kXashLimits.sequences) + " sequences and " +
+                      std::to_string(gb::kXashLimits.textures) + " textures...)")
+      ->check(CLI::IsMember({gb::kGoldsrcLimits.name, gb::kXashLimits.name}));
 }
 
 // The options `convert` and `batch` share: how a model is converted.
@@ -49,10 +68,20 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
   app->add_option("--helper-step", request.helper_step,
                   "Weight ratio step that groups vertices for helper bones (0.25)")
       ->check(CLI::Range(0.01f, 1.0f));
-  app->add_option("--max-texture", request.max_texture, "Largest texture side (512)")
-      ->check(CLI::Range(8, 4096));
-  app->add_option("--max-bones", request.max_bones, "Bone limit to fit (127)")
-      ->check(CLI::Range(1, 127));
+  add_target_option(app, request.target);
+  app->add_option("--max-texture", request.max_texture,
+                  "Largest texture side (512; at most " + per_target(gb::largest_square_texture) +
+                      ")")
+      ->check(CLI::Range(8, 8192));
+  app->add_option("--max-bones", request.max_bones,
+                  "Bone limit to fit (default: the target's, " +
+                      per_target([](const gb::EngineLimits& l) { return l.bones; }) + ")")
+      ->check(CLI::Range(1, 128));
+  app->add_option("--max-triangles", request.max_triangles,
+                  "Simplify the meshes (meshoptimizer) when the model has more triangles "
+                  "(default: what the target always fits, " +
+                      per_target(gb::default_max_triangles) + ")")
+      ->check(CLI::Range(size_t(1), size_t(1) << 30));
   app->add_option("--motion", request.motion,
                   "Root travel of a looping clip: auto (extract as LX LY), keep, none (remove)")
       ->check(CLI::IsMember({"auto", "keep", "none"}));
@@ -91,6 +120,11 @@ int main(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("info", "Show what a model, SMD, QC or texture holds");
   info->add_option("file", info_input, "Input file (.qc .smd .bmp .mdl)")->required();
   info->add_flag("--json", info_json, "Print JSON instead of text");
+  std::string info_target;
+  info->add_option("--target", info_target,
+                   "Also print the pre-flight for an engine: each of its limits the model "
+                   "exceeds and what convert or compile would do (goldsrc or xash)")
+      ->check(CLI::IsMember({gb::kGoldsrcLimits.name, gb::kXashLimits.name}));
   add_input_size_option(info, max_input_size);
 
   gb::cli::CompileRequest compile_request;
@@ -112,6 +146,8 @@ int main(int argc, char** argv) {
   compile->add_option("-t,--texture", replacements,
                       "Replace textures: NEW (all) or NEW=OLD (studiomdl -t)");
   compile->add_flag("-q,--quiet", compile_request.quiet, "Print nothing but errors");
+  std::string compile_target = gb::kGoldsrcLimits.name;
+  add_target_option(compile, compile_target);
   add_input_size_option(compile, max_input_size);
 
   gb::cli::ConvertRequest convert_request;
@@ -193,7 +229,7 @@ int main(int argc, char** argv) {
 
   gb::set_max_input_size(max_input_size);
   try {
-    if (*info) return run_info(info_input, info_json);
+    if (*info) return run_info(info_input, info_json, info_target);
     if (*batch) return gb::cli::run_batch(batch_request);
     if (*render) {
       gb::cli::run_render(render_request);
@@ -210,6 +246,9 @@ int main(int argc, char** argv) {
     }
     if (*compile) {
       if (!compile_output.empty()) compile_request.output = compile_output;
+      gb::Target target = gb::Target::GoldSrc;
+      gb::parse_target(compile_target, &target);
+      compile_request.options.limits = gb::engine_limits(target);
       for (const std::string& r : replacements) {
         size_t eq = r.find('=');
         if (eq == std::string::npos)
