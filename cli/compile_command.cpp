@@ -21,15 +21,6 @@ static fs::path default_output(const Scene& scene, const fs::path& qc) {
   return file;
 }
 
-std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& output) {
-  std::vector<fs::path> paths{output};
-  const fs::path stem = output.parent_path() / output.stem();
-  if (!files.textures.empty()) paths.push_back(stem.string() + "T.mdl");
-  for (size_t g = 1; g <= files.groups.size(); ++g)
-    paths.push_back(stem.string() + (g < 10 ? "0" : "") + std::to_string(g) + ".mdl");
-  return paths;
-}
-
 fs::path run_compile(const CompileRequest& request) {
   FilesReadLog read(request.qc.string()); // the QC, its includes, SMDs and BMPs: never written over
   QcReadOptions qc_options;

@@ -16,11 +16,6 @@ struct CompileRequest {
   bool quiet = false;
 };
 
-// The files of a compiled model: `output`, then <stem>T.mdl and <stem>NN.mdl beside it when
-// the model has them (the names write_model_files gives).
-std::vector<std::filesystem::path> model_file_paths(const MdlFiles& files,
-                                                    const std::filesystem::path& output);
-
 // Returns the path of the main .mdl written. Throws gb::Error, also when an output would be
 // a file the compile read (the QC, an $include, an SMD, a BMP).
 std::filesystem::path run_compile(const CompileRequest& request);

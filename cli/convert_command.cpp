@@ -1,6 +1,5 @@
 #include "cli/convert_command.h"
 
-#include "cli/compile_command.h"
 #include "cli/load_scene.h"
 #include "core/error.h"
 #include "core/files.h"

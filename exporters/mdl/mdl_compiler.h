@@ -37,6 +37,12 @@ struct MdlFiles {
 // Messages name `source_name` (the file the user gave), else the model's header name.
 MdlFiles serialize_model(const compiled::Model& model, const std::string& source_name = {});
 
+// The files of a model written to `output`: `output`, then <stem>T.mdl and <stem>NN.mdl beside
+// it when the model has them (the names write_model_files gives). Throws gb::Error when more
+// than 99 sequence groups cannot be named so.
+std::vector<std::filesystem::path> model_file_paths(const MdlFiles& files,
+                                                    const std::filesystem::path& output);
+
 // Writes name.mdl (+ T.mdl + NN.mdl) next to `output`, each atomically, companions first.
 void write_model_files(const MdlFiles& files, const std::filesystem::path& output);
 

@@ -12,32 +12,31 @@ namespace gb {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-fs::path companion(const fs::path& output, const std::string& suffix) {
-  return output.parent_path() / (output.stem().string() + suffix);
-}
-
-std::string group_suffix(size_t group) {
-  char digits[32];
-  std::snprintf(digits, sizeof digits, "%02zu.mdl", group);
-  return digits;
-}
-
-} // namespace
-
-void write_model_files(const MdlFiles& files, const fs::path& output) {
+std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& output) {
   if (files.groups.size() > 99)
     fail_in_file(output.string(), "more than 99 sequence group files cannot be named NN.mdl");
+  std::vector<fs::path> paths{output};
+  const std::string stem = (output.parent_path() / output.stem()).string();
+  if (!files.textures.empty()) paths.push_back(stem + "T.mdl");
+  for (size_t g = 1; g <= files.groups.size(); ++g) {
+    char digits[24];
+    std::snprintf(digits, sizeof digits, "%02zu", g);
+    paths.push_back(stem + digits + ".mdl");
+  }
+  return paths;
+}
+
+void write_model_files(const MdlFiles& files, const fs::path& output) {
+  const std::vector<fs::path> paths = model_file_paths(files, output);
   if (output.has_parent_path()) {
     std::error_code ec;
     fs::create_directories(output.parent_path(), ec);
     if (ec)
       fail_in_file(output.parent_path().string(), "cannot create the folder: " + ec.message());
   }
-  if (!files.textures.empty()) write_file_atomic(companion(output, "T.mdl"), files.textures);
-  for (size_t g = 0; g < files.groups.size(); ++g)
-    write_file_atomic(companion(output, group_suffix(g + 1)), files.groups[g]);
+  size_t next = 1;
+  if (!files.textures.empty()) write_file_atomic(paths[next++], files.textures);
+  for (const std::string& group : files.groups) write_file_atomic(paths[next++], group);
   write_file_atomic(output, files.main);
 }
 
