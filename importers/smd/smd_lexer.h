@@ -43,7 +43,7 @@ inline bool parse_plain_decimal(const char*& p, const char* end, float& value) {
   return true;
 }
 
-// One line of the file, without its '\n' and without trailing '\r' and blanks.
+// One line of the file, without its line end ('\n', CR LF or a lone CR) and trailing blanks.
 struct Line {
   std::string_view text;
   int number = 0; // 1-based
@@ -54,15 +54,13 @@ struct Line {
 class LineCursor {
 public:
   explicit LineCursor(std::string_view text)
-      : next_(text.data()), end_(text.data() + text.size()) {}
+      : next_(text.data()), end_(text.data() + text.size()), newline_(find_newline(next_)) {}
 
   bool next(Line& line) {
     while (next_ < end_) {
       const char* begin = next_;
-      const char* newline =
-          static_cast<const char*>(std::memchr(begin, '\n', size_t(end_ - begin)));
-      const char* stop = newline ? newline : end_;
-      next_ = newline ? newline + 1 : end_;
+      const char* stop = line_end(begin);
+      next_ = stop < end_ ? stop + 1 : end_;
       ++number_;
       last_length_ = int(stop - begin);
       while (stop > begin && is_space(stop[-1])) --stop;
@@ -82,10 +80,26 @@ public:
   int end_column() const { return ends_with_newline() ? 1 : last_length_ + 1; }
 
 private:
-  bool ends_with_newline() const { return number_ == 0 || end_[-1] == '\n'; }
+  bool ends_with_newline() const { return number_ == 0 || end_[-1] == '\n' || end_[-1] == '\r'; }
+
+  const char* find_newline(const char* from) const {
+    if (from == end_) return end_;
+    const void* found = std::memchr(from, '\n', size_t(end_ - from));
+    return found ? static_cast<const char*>(found) : end_;
+  }
+
+  // Where the line from `begin` ends: at its '\n', or at a CR not followed by one (old Mac
+  // editors end lines with CR alone, as QC files allow too). The next '\n' is remembered, so
+  // a file of CR-only lines is not searched to its end once per line.
+  const char* line_end(const char* begin) {
+    if (newline_ < begin) newline_ = find_newline(begin);
+    const char* cr = static_cast<const char*>(std::memchr(begin, '\r', size_t(newline_ - begin)));
+    return cr && cr + 1 < newline_ ? cr : newline_;
+  }
 
   const char* next_;
   const char* end_;
+  const char* newline_; // the next '\n' at or after next_, or end_
   int number_ = 0;
   int last_length_ = 0;
 };

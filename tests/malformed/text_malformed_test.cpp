@@ -126,6 +126,32 @@ TEST(MalformedText, CrOnlyQcIsTheSameModel) {
   });
 }
 
+// Old Mac editors end SMD lines with CR alone: the same model, and an error names its line as
+// an editor counts it.
+TEST(MalformedText, CrOnlySmdIsTheSameModel) {
+  expect_same_crate("cr_smd", [](std::string& name, std::string& text) {
+    if (name.ends_with(".smd")) text = with_line_ends(text, "\r");
+  });
+  expect_same_crate("cr_and_lf_smd", [](std::string& name, std::string& text) {
+    if (name == "crate_ref.smd") text = with_line_ends(text, "\r");
+    if (name == "crate_idle.smd") text = with_line_ends(text, "\r\n");
+  });
+}
+
+TEST(MalformedText, CrOnlySmdErrorNamesItsLine) {
+  std::string text = with_line_ends(crate_file("crate_ref.smd"), "\r");
+  // Line 14 is the second vertex of the first triangle.
+  size_t at = 0;
+  for (int line = 1; line < 14; ++line) at = text.find('\r', at) + 1;
+  text.replace(at, text.find('\r', at) - at, "0 nonsense");
+  const CaseDirs dirs = case_dirs("text/cr_smd_error");
+  const fs::path smd = dirs.in / "cr.smd";
+  write_bytes(smd, text);
+  expect_info_and_convert_fail("cr-only smd", smd, "cr.mdl", Position::kLine, dirs.out);
+  const RunResult run = run_cli("info " + quoted(smd.string()));
+  EXPECT_NE(run.output.find("cr.smd:14:"), std::string::npos) << run.output;
+}
+
 TEST(MalformedText, Utf8ByteOrderMarkInSmdAndQc) {
   expect_same_crate("bom_smd", [](std::string& name, std::string& text) {
     if (name.ends_with(".smd")) text = kBom + text;
