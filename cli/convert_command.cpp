@@ -34,8 +34,7 @@ void write_qc_output(Scene scene, const fs::path& qc, bool lossless, const fs::p
   options.smd.lossless = lossless;
   std::vector<std::string> renames;
   options.messages = &renames;
-  if (!qc.parent_path().empty()) fs::create_directories(qc.parent_path());
-  write_qc_project(scene, qc, options);
+  write_qc_project(scene, qc, options); // folders too, once nothing refuses the files
   for (const std::string& rename : renames) {
     const std::string line = input.string() + ": " + rename;
     if (messages)
@@ -166,7 +165,6 @@ fs::path run_convert(const ConvertRequest& request) {
     // walks without their travel and the travel in linear_movement: give it back, so that the
     // compiler's LX/LY/LZ extraction finds the same linear movement (a no-op for other scenes).
     restore_linear_movement(scene);
-    if (!output.parent_path().empty()) fs::create_directories(output.parent_path());
     const compiled::Model model = compile_model_fitting(
         scene, compile_options(request), parse_animation_fit(request.fit_animation), &messages);
     const MdlFiles files = serialize_model(model, request.input.string());
@@ -183,8 +181,11 @@ fs::path run_convert(const ConvertRequest& request) {
 
 fs::path run_decompile(const fs::path& model, const fs::path& out_dir, bool lossless) {
   if (extension_of(model) != ".mdl") fail_in_file(model.string(), "decompile reads a GoldSrc .mdl");
+  FilesReadLog read(model.string()); // the model and its companions: never written over
+  Scene scene = load_scene(model);
+  refuse_output_over_input(out_dir, read.files(), model.string());
   fs::path qc = out_dir / (model.stem().string() + ".qc");
-  write_qc_output(load_scene(model), qc, lossless, model, nullptr);
+  write_qc_output(std::move(scene), qc, lossless, model, nullptr);
   return qc;
 }
 

@@ -190,6 +190,58 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   if (moved_aside) fs::remove(aside, ignored);
 }
 
+namespace {
+
+// The folders to create for `folder` to exist, outermost first; throws when a file stands
+// where one of them goes.
+void add_missing_folders(const fs::path& folder, std::vector<fs::path>& missing) {
+  std::vector<fs::path> chain;
+  for (fs::path at = folder; !at.empty(); at = at.parent_path()) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(at, ec);
+    if (fs::is_directory(status)) break;
+    if (fs::exists(status)) fail_in_file(at.string(), "is not a folder; cannot write into it");
+    chain.push_back(at);
+    if (at == at.parent_path()) break;
+  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    if (std::find(missing.begin(), missing.end(), *it) == missing.end()) missing.push_back(*it);
+}
+
+} // namespace
+
+void write_files_atomic(const std::vector<FileToWrite>& files,
+                        const std::vector<fs::path>& folders) {
+  std::vector<fs::path> missing; // folders this call creates, outermost first
+  for (const fs::path& folder : folders) add_missing_folders(folder, missing);
+  for (const FileToWrite& file : files) {
+    if (t_read_log) refuse_output_over_input(file.path, t_read_log->files(), t_read_log->input());
+    std::error_code ec;
+    if (fs::is_directory(file.path, ec))
+      fail_in_file(file.path.string(), "is a folder; cannot write the file there");
+    add_missing_folders(file.path.parent_path(), missing);
+  }
+  std::vector<fs::path> created; // files that did not exist before
+  try {
+    for (const fs::path& folder : missing) {
+      std::error_code ec;
+      fs::create_directory(folder, ec);
+      if (ec) fail_in_file(folder.string(), "cannot create the folder: " + ec.message());
+    }
+    for (const FileToWrite& file : files) {
+      std::error_code ec;
+      const bool existed = fs::exists(fs::symlink_status(file.path, ec));
+      write_file_atomic(file.path, file.bytes);
+      if (!existed) created.push_back(file.path);
+    }
+  } catch (...) {
+    std::error_code ignored;
+    for (const fs::path& file : created) fs::remove(file, ignored);
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) fs::remove(*it, ignored);
+    throw;
+  }
+}
+
 std::string normalize_separators(std::string_view path) {
   std::string out(path);
   std::replace(out.begin(), out.end(), '\\', '/');

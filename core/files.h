@@ -63,6 +63,21 @@ void refuse_output_over_input(const std::filesystem::path& output,
 // never left half-written.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
+// One file of a set written together.
+struct FileToWrite {
+  std::filesystem::path path;
+  std::string bytes;
+};
+
+// Writes a set of files that belong together (a QC project, a model and its companions), in
+// order, each as write_file_atomic does, after creating `folders` and the files' folders.
+// Everything is decided before the first byte is written: a file over one the command read
+// (FilesReadLog), a folder where a file goes, or a file where a folder goes refuses the whole
+// set. When a write fails midway, the files and folders this call created are removed again
+// (a file it replaced stays replaced), so a failure leaves no part of a new set behind.
+void write_files_atomic(const std::vector<FileToWrite>& files,
+                        const std::vector<std::filesystem::path>& folders = {});
+
 // Resolves `relative` (which may use '/' or '\\') below `base`, matching every path component
 // ignoring ASCII case when the exact name does not exist. Empty when nothing matches.
 // Exact matches win; among case-insensitive matches the lexicographically first one wins, so

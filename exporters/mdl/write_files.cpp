@@ -6,7 +6,6 @@
 #include "exporters/mdl/mdl_compiler.h"
 
 #include <cstdio>
-#include <system_error>
 
 namespace gb {
 
@@ -28,16 +27,12 @@ std::vector<fs::path> model_file_paths(const MdlFiles& files, const fs::path& ou
 
 void write_model_files(const MdlFiles& files, const fs::path& output) {
   const std::vector<fs::path> paths = model_file_paths(files, output);
-  if (output.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(output.parent_path(), ec);
-    if (ec)
-      fail_in_file(output.parent_path().string(), "cannot create the folder: " + ec.message());
-  }
+  std::vector<FileToWrite> set;
   size_t next = 1;
-  if (!files.textures.empty()) write_file_atomic(paths[next++], files.textures);
-  for (const std::string& group : files.groups) write_file_atomic(paths[next++], group);
-  write_file_atomic(output, files.main);
+  if (!files.textures.empty()) set.push_back({paths[next++], files.textures});
+  for (const std::string& group : files.groups) set.push_back({paths[next++], group});
+  set.push_back({output, files.main});
+  write_files_atomic(set);
 }
 
 } // namespace gb

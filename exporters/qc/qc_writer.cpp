@@ -1,5 +1,5 @@
-// write_qc_project: plan the file names, write the SMDs and BMPs, then the QC last, so that a
-// QC on disk always names companions that exist.
+// write_qc_project: plan the file names, make the SMDs, BMPs and the QC, then write them, the
+// QC last, so that a QC on disk always names companions that exist.
 #include "exporters/qc/qc_writer.h"
 
 #include "core/error.h"
@@ -15,14 +15,6 @@ namespace gb {
 namespace fs = std::filesystem;
 
 namespace {
-
-void write_companion(const fs::path& dir, const fs::path& relative, const std::string& bytes) {
-  const fs::path path = dir / relative;
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  if (ec) fail_in_file(path.parent_path().string(), "cannot create folder: " + ec.message());
-  write_file_atomic(path, bytes);
-}
 
 // Bones the animation animates and their ancestors (so that parents still match on reading).
 Scene animation_scene(const Scene& scene, int animation) {
@@ -64,25 +56,26 @@ bool animates_every_bone(const Scene& scene, int animation) {
   return true;
 }
 
-void write_smds(const qcw::FilePlan& plan, const fs::path& dir, const SmdWriteOptions& options) {
+void add_smds(const qcw::FilePlan& plan, const fs::path& dir, const SmdWriteOptions& options,
+              std::vector<FileToWrite>& files) {
   const Scene& scene = plan.scene;
   for (size_t m = 0; m < scene.meshes.size(); ++m)
     if (plan.write_mesh[m])
-      write_companion(dir, plan.mesh_files[m], write_smd_reference(scene, int(m), options));
+      files.push_back({dir / plan.mesh_files[m], write_smd_reference(scene, int(m), options)});
   for (size_t a = 0; a < scene.animations.size(); ++a) {
     if (!plan.write_animation[a]) continue;
-    const std::string text = animates_every_bone(scene, int(a))
-                                 ? write_smd_animation(scene, int(a), options)
-                                 : write_smd_animation(animation_scene(scene, int(a)), 0, options);
-    write_companion(dir, plan.animation_files[a], text);
+    std::string text = animates_every_bone(scene, int(a))
+                           ? write_smd_animation(scene, int(a), options)
+                           : write_smd_animation(animation_scene(scene, int(a)), 0, options);
+    files.push_back({dir / plan.animation_files[a], std::move(text)});
   }
 }
 
-void write_images(const qcw::FilePlan& plan, const fs::path& dir) {
+void add_images(const qcw::FilePlan& plan, const fs::path& dir, std::vector<FileToWrite>& files) {
   for (size_t i = 0; i < plan.scene.images.size(); ++i) {
     if (plan.image_files[i].empty()) continue;
     const std::string bytes = write_bmp(plan.scene.images[i]);
-    for (const auto& file : plan.image_files[i]) write_companion(dir, file, bytes);
+    for (const auto& file : plan.image_files[i]) files.push_back({dir / file, bytes});
   }
 }
 
@@ -138,17 +131,18 @@ void write_qc_project(const Scene& scene, const fs::path& qc_path, const QcWrite
   if (options.messages)
     options.messages->insert(options.messages->end(), plan.renames.begin(), plan.renames.end());
   const fs::path dir = qc_path.parent_path().empty() ? fs::path(".") : qc_path.parent_path();
-  std::error_code ec;
-  fs::create_directories(dir / plan.cd, ec); // `..` in SMD names climbs out of it
-  if (ec) fail_in_file((dir / plan.cd).string(), "cannot create folder: " + ec.message());
-  write_smds(plan, dir, options.smd);
-  write_images(plan, dir);
+  // Every file is made before the first is written, and the set is refused whole (an output
+  // over a file the command read, a folder in the way): a refusal leaves nothing behind.
+  std::vector<FileToWrite> files;
+  add_smds(plan, dir, options.smd, files);
+  add_images(plan, dir, files);
   std::string text;
   qcw::write_header(plan, text);
   qcw::write_bodies(plan, text);
   qcw::write_links(plan, text);
   qcw::write_sequences(plan, text);
-  write_file_atomic(qc_path, text);
+  files.push_back({qc_path, std::move(text)});
+  write_files_atomic(files, {dir / plan.cd}); // `..` in SMD names climbs out of $cd
 }
 
 } // namespace gb

@@ -19,8 +19,9 @@ struct QcWriteOptions {
   std::vector<std::string>* messages = nullptr;
 };
 
-// Writes <qc_path> and its companions into qc_path's folder (each file atomically). File names
-// are made unique and safe; a QC read back with read_qc gives an equal scene.
+// Writes <qc_path> and its companions into qc_path's folder (each file atomically, the whole
+// set refused before anything is written: write_files_atomic). File names are made unique and
+// safe; a QC read back with read_qc gives an equal scene.
 void write_qc_project(const Scene& scene, const std::filesystem::path& qc_path,
                       const QcWriteOptions& options = {});
 

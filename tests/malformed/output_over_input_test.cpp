@@ -1,12 +1,15 @@
 // An output that is a file the command reads (issue #12): `compile crate.qc -o crate.qc`
 // overwrote the source with the model, `convert h.mdl h.mdl` rewrote the input in place. Both,
 // and an output that is one of the QC's SMDs, or the input under another spelling, must be
-// refused naming the input, with status 1 and the file unchanged.
+// refused naming the input, with status 1 and the file unchanged. `decompile` too, and a QC
+// project (QC + SMDs + BMPs) is refused whole: nothing of it written before the refusal.
 #include "core/files.h"
 #include "tests/malformed/malformed_support.h"
 #include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <set>
 
 namespace {
 
@@ -74,6 +77,70 @@ TEST(OutputOverInput, ConvertRefusesToRewriteItsInput) {
                            "convert " + quoted((in / "crate.qc").string()) + " " +
                                quoted((in / "crate.qc").string()),
                            in / "crate.qc", (in / "crate.qc").string());
+}
+
+// The names of the entries of `dir`.
+std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
+  return names;
+}
+
+fs::path compiled_crate(const fs::path& in) {
+  const fs::path mdl = in / "crate.mdl";
+  const RunResult run =
+      run_cli("compile " + quoted((in / "crate.qc").string()) + " -q -o " + quoted(mdl.string()));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  return mdl;
+}
+
+TEST(OutputOverInput, DecompileRefusesToWriteOverItsInput) {
+  const fs::path in = crate_copy("decompile");
+  const fs::path mdl = compiled_crate(in);
+  const std::string model = quoted(mdl.string());
+  // The output folder is the model itself.
+  expect_refused_unchanged("folder", "decompile " + model + " " + model, mdl, mdl.string());
+  // The QC's place holds the model under another name (a hard link, a symbolic link): as for
+  // convert, and nothing else of the sources may be written before the refusal.
+  for (const std::string kind : {"hard", "symbolic"}) {
+    const fs::path out = in.parent_path() / ("out_" + kind);
+    fs::create_directories(out);
+    if (kind == "hard")
+      fs::create_hard_link(mdl, out / "crate.qc");
+    else
+      fs::create_symlink(mdl, out / "crate.qc");
+    expect_refused_unchanged(kind + " link", "decompile " + model + " " + quoted(out.string()), mdl,
+                             mdl.string());
+    EXPECT_EQ(entries(out), std::set<std::string>{"crate.qc"}) << kind << ": written into " << out;
+  }
+}
+
+TEST(OutputOverInput, QcProjectIsRefusedWholeBeforeAnythingIsWritten) {
+  // A lone SMD beside its texture, converted into its own folder: the texture written last
+  // would replace the one read; the SMDs written before it (Box.smd, idle.smd) stayed.
+  const CaseDirs dirs = case_dirs("over_input/qc_project");
+  fs::copy_file(source_dir() / "fixtures/crate/crate_ref.smd", dirs.in / "Box.SMD");
+  fs::copy_file(source_dir() / "fixtures/crate/crate.bmp", dirs.in / "crate.bmp");
+  expect_refused_unchanged("texture read",
+                           "convert " + quoted((dirs.in / "Box.SMD").string()) + " " +
+                               quoted((dirs.in / "box.qc").string()),
+                           dirs.in / "crate.bmp", (dirs.in / "Box.SMD").string());
+  EXPECT_EQ(entries(dirs.in), (std::set<std::string>{"Box.SMD", "crate.bmp"}));
+  // A folder where the texture goes: found before the SMDs are written, not after.
+  const fs::path in = crate_copy("qc_project_folder");
+  const fs::path out = in.parent_path() / "out";
+  fs::create_directories(out / "crate.bmp");
+  for (const std::string& command :
+       {"convert " + quoted((in / "crate.qc").string()) + " " + quoted((out / "x.qc").string()),
+        "decompile " + quoted(compiled_crate(in).string()) + " " + quoted(out.string())}) {
+    SCOPED_TRACE(command);
+    const RunResult run =
+        run_shell("timeout -k 5 60 " + quoted(cli_path().string()) + " " + command);
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("crate.bmp: is a folder"), std::string::npos) << run.output;
+    EXPECT_EQ(entries(out), std::set<std::string>{"crate.bmp"}) << run.output;
+    EXPECT_TRUE(fs::is_empty(out / "crate.bmp"));
+  }
 }
 
 } // namespace
