@@ -111,6 +111,46 @@ TEST(BatchLinks, StaleTemporaryFilesOfDeadRunsAreRemoved) {
       << run.output;
 }
 
+// A goldbridge that runs: the hidden Assimp check command, reading its model from a FIFO it
+// holds open for writing too, so that it waits (until killed, or its own alarm) as a real
+// conversion in flight does. Its pid, once it runs as goldbridge.
+std::string start_waiting_goldbridge(const fs::path& dir) {
+  const fs::path fifo = dir / "wait.fifo";
+  EXPECT_EQ(gb::test::run_shell("mkfifo " + quoted(fifo)).exit_code, 0);
+  const RunResult started =
+      gb::test::run_shell(quoted(gb::test::cli_path()) + " __assimp-check live.obj <> " +
+                          quoted(fifo) + " > /dev/null 2>&1 & echo $!");
+  const std::string pid = started.output.substr(0, started.output.find('\n'));
+  for (int i = 0; i < 200; ++i) { // a few seconds at most: until the exec is done
+    std::string comm;
+    std::getline(std::ifstream("/proc/" + pid + "/comm") >> std::ws, comm);
+    if (comm.rfind("goldbridge", 0) == 0) break;
+    gb::test::run_shell("sleep 0.02");
+  }
+  return pid;
+}
+
+TEST(BatchLinks, TemporaryFilesOfAGoldbridgeStillRunningAreLeftToIt) {
+  const fs::path dir = gb::test::scratch_dir("batch_links_live");
+  make_small_input(dir / "in");
+  const std::string live_pid = start_waiting_goldbridge(dir);
+  ASSERT_FALSE(live_pid.empty());
+  const RunResult dead = gb::test::run_shell("sh -c 'echo $$'");
+  const std::string dead_pid = dead.output.substr(0, dead.output.find('\n'));
+  fs::create_directories(dir / "out/crate");
+  std::ofstream(dir / ("out/crate/crate.mdl.tmp-" + live_pid)) << "a model being written";
+  std::ofstream(dir / ("out/other.mdl.old-" + live_pid)) << "a previous output moved aside";
+  std::ofstream(dir / ("out/hero.mdl.tmp-" + dead_pid)) << "half a model";
+  const RunResult run = run_limited(dir / "in", dir / "out", "--to mdl");
+  gb::test::run_shell("kill -9 " + live_pid);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir / ("out/crate/crate.mdl.tmp-" + live_pid))) << run.output;
+  EXPECT_TRUE(fs::exists(dir / ("out/other.mdl.old-" + live_pid))) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out/other.mdl")) << "put back while its writer still runs";
+  EXPECT_FALSE(fs::exists(dir / ("out/hero.mdl.tmp-" + dead_pid))) << run.output;
+  EXPECT_EQ(run.output.find("process " + live_pid + ","), std::string::npos) << run.output;
+}
+
 TEST(BatchLinks, HangupFinishesTheFilesInFlightAndLeavesNoTemporaryFile) {
   GB_REQUIRE_CORPUS(corpus);
   const fs::path dir = gb::test::scratch_dir("batch_links_hup");
