@@ -43,6 +43,14 @@ inline bool parse_plain_decimal(const char*& p, const char* end, float& value) {
   return true;
 }
 
+// A field as a message shows it: its first 40 bytes, then "...". A damaged file can hold a
+// line of a gigabyte, which a message must not copy (escaped, four times over).
+inline std::string shown(std::string_view field) {
+  constexpr size_t kShownBytes = 40;
+  if (field.size() <= kShownBytes) return std::string(field);
+  return std::string(field.substr(0, kShownBytes)) + "...";
+}
+
 // One line of the file, without its line end ('\n', CR LF or a lone CR) and trailing blanks.
 struct Line {
   std::string_view text;
@@ -154,7 +162,7 @@ public:
       fail_expected(what);
     // from_chars accepts "nan" and "inf"; neither is a position, angle or texture coordinate.
     if (!std::isfinite(value))
-      fail(column(), std::string("expected ") + what + ", found '" + std::string(peek()) +
+      fail(column(), std::string("expected ") + what + ", found '" + shown(peek()) +
                          "' (not a finite number)");
     p_ = stop;
     return value;
@@ -181,13 +189,12 @@ public:
   }
 
   void expect_end(const char* after) {
-    if (!at_end())
-      fail(column(), std::string("unexpected '") + std::string(peek()) + "' after " + after);
+    if (!at_end()) fail(column(), std::string("unexpected '") + shown(peek()) + "' after " + after);
   }
 
   [[noreturn]] void fail_expected(const char* what) {
     std::string_view field = peek();
-    std::string found = field.empty() ? "the end of the line" : "'" + std::string(field) + "'";
+    std::string found = field.empty() ? "the end of the line" : "'" + shown(field) + "'";
     fail(column(), std::string("expected ") + what + ", found " + found);
   }
   [[noreturn]] void fail(int column, const std::string& what) const {

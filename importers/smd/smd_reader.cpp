@@ -29,7 +29,7 @@ void read_version(smd::ParseContext& context) {
 // Blocks goldbridge does not use (Source's `vertexanimation`, ...): skipped up to their `end`.
 void skip_block(smd::ParseContext& context, const smd::Line& start, std::string_view keyword) {
   context.scene.warnings.push_back(context.file + ":" + std::to_string(start.number) +
-                                   ": unknown block '" + std::string(keyword) + "' skipped");
+                                   ": unknown block '" + smd::shown(keyword) + "' skipped");
   for (;;) {
     smd::Line line = smd::next_line_or_fail(context, "'end' of the unknown block");
     smd::Fields fields(line, context.file);
@@ -100,7 +100,7 @@ Scene parse_smd(std::string_view text, const std::string& file_name,
       skip_block(context, line, keyword);
     } else {
       fail_at_line(file_name, line.number, 1,
-                   "expected 'nodes', 'skeleton' or 'triangles', found '" + std::string(keyword) +
+                   "expected 'nodes', 'skeleton' or 'triangles', found '" + smd::shown(keyword) +
                        "'");
     }
   }

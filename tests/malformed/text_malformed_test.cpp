@@ -152,6 +152,22 @@ TEST(MalformedText, CrOnlySmdErrorNamesItsLine) {
   EXPECT_NE(run.output.find("cr.smd:14:"), std::string::npos) << run.output;
 }
 
+// A damaged SMD can hold one line of a gigabyte; the message quoted it whole, escaped (4 GB of
+// message and 12 GB of memory for a 1 GB line). It shows the field's start.
+TEST(MalformedText, SmdMessageShowsTheStartOfALongField) {
+  const CaseDirs dirs = case_dirs("text/long_field");
+  const fs::path smd = dirs.in / "long.smd";
+  write_bytes(smd, "version 1\nnodes\n" + std::string(1 << 20, '\x7f') + "\nend\n");
+  expect_info_and_convert_fail("long field", smd, "long.mdl", Position::kLine, dirs.out);
+  const RunResult run = run_cli("info " + quoted(smd.string()));
+  EXPECT_LT(run.output.size(), 1000u);
+  EXPECT_NE(run.output.find("long.smd:3:1: expected a bone index or 'end' of the nodes block, "
+                            "found '\\x7F\\x7F"),
+            std::string::npos)
+      << run.output.substr(0, 300);
+  EXPECT_NE(run.output.find("...'"), std::string::npos) << run.output.substr(0, 300);
+}
+
 TEST(MalformedText, Utf8ByteOrderMarkInSmdAndQc) {
   expect_same_crate("bom_smd", [](std::string& name, std::string& text) {
     if (name.ends_with(".smd")) text = kBom + text;
