@@ -13,6 +13,7 @@ add_library(goldbridge_cli_commands STATIC
   compile_command.cpp
   convert_command.cpp
   info.cpp
+  input_kinds.cpp
   load_scene.cpp
 )
 target_link_libraries(goldbridge_cli_commands PUBLIC goldbridge_all nlohmann_json::nlohmann_json

@@ -5,6 +5,7 @@
 #include "cli/compile_command.h"
 #include "cli/convert_command.h"
 #include "cli/info.h"
+#include "cli/input_kinds.h"
 #include "cli/load_scene.h"
 #include "core/child_process.h"
 #include "core/error.h"
@@ -69,7 +70,8 @@ void add_conversion_options(CLI::App* app, gb::cli::ConvertRequest& request) {
 // Every command that reads files: the size above which a file is refused unread.
 void add_input_size_option(CLI::App* app, uint64_t& bytes) {
   app->add_option("--max-input-size", bytes,
-                  "Largest file read, in bytes (default 1073741824: 1 GiB)")
+                  "Largest file read, in bytes, for every kind (default by kind: " +
+                      gb::input_size_limits_text() + ")")
       ->check(CLI::PositiveNumber);
 }
 
@@ -83,7 +85,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // A signal that ends the command removes its temporary files (core/temp_files.h).
   gb::install_temp_file_cleanup();
-  uint64_t max_input_size = gb::kDefaultMaxInputSize;
+  // Every file's kind is told from its first bytes before its size and the rest.
+  gb::cli::install_input_kind_checks();
+  uint64_t max_input_size = 0; // 0: the limit of each kind (core/input_limits.h)
 
   std::string info_input;
   bool info_json = false;

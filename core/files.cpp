@@ -22,7 +22,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::atomic<uint64_t> g_max_input_size{kDefaultMaxInputSize};
+std::atomic<uint64_t> g_max_input_size{0}; // 0: by kind
+
+struct KindCheckEntry {
+  std::string extension;
+  size_t head_bytes = 0;
+  KindCheck check = nullptr;
+};
+std::vector<KindCheckEntry> g_kind_checks; // filled at start-up, read-only after
+
+const KindCheckEntry* kind_check_of(const fs::path& path) {
+  const std::string extension = to_lower_ascii(path.extension().string());
+  for (const KindCheckEntry& entry : g_kind_checks)
+    if (entry.extension == extension) return &entry;
+  return nullptr;
+}
 thread_local FilesReadLog* t_read_log = nullptr;
 
 // What a file that is not regular is, for the message.
@@ -62,7 +76,7 @@ public:
     std::string bytes(count, '\0');
     size_t done = 0;
     while (done < count) {
-      const ssize_t got = ::read(fd_, bytes.data() + done, count - done);
+      const ssize_t got = ::pread(fd_, bytes.data() + done, count - done, off_t(done));
       if (got < 0 && errno == EINTR) continue;
       if (got < 0) fail_in_file(name_, "read error: " + std::string(std::strerror(errno)));
       if (got == 0) break;
@@ -86,6 +100,19 @@ void set_max_input_size(uint64_t bytes) {
 uint64_t max_input_size() {
   return g_max_input_size;
 }
+uint64_t max_input_size(const fs::path& path) {
+  const uint64_t bytes = g_max_input_size;
+  return bytes ? bytes : default_input_size_limit(to_lower_ascii(path.extension().string()));
+}
+
+void set_kind_check(std::string_view extension, size_t head_bytes, KindCheck check) {
+  for (KindCheckEntry& entry : g_kind_checks)
+    if (entry.extension == extension) {
+      entry = {std::string(extension), head_bytes, check};
+      return;
+    }
+  g_kind_checks.push_back({std::string(extension), head_bytes, check});
+}
 
 FilesReadLog::FilesReadLog(std::string input) : input_(std::move(input)), outer_(t_read_log) {
   t_read_log = this;
@@ -97,12 +124,22 @@ FilesReadLog::~FilesReadLog() {
 std::string read_file(const fs::path& path) {
   // One sized read: the whole-file reads of a compile (hundreds of SMDs) are a measurable part
   // of its time, and stream iterators copy a byte at a time.
+  // Its kind from its first bytes, then its size, then the rest: a 2 GB file of zeros named
+  // .glb is told it is no glTF at once, not after seconds and gigabytes.
   const OpenFile file(path);
-  if (file.size() > max_input_size())
-    fail_in_file(path.string(), "the file is " + std::to_string(file.size()) +
-                                    " bytes, more than the input size limit of " +
-                                    std::to_string(max_input_size()) +
-                                    " bytes (--max-input-size raises it)");
+  if (const KindCheckEntry* kind = kind_check_of(path))
+    kind->check(file.read(size_t(std::min<uint64_t>(kind->head_bytes, file.size()))), file.size(),
+                path.string());
+  const uint64_t limit = max_input_size(path);
+  const std::string extension = to_lower_ascii(path.extension().string());
+  if (file.size() > limit)
+    fail_in_file(path.string(),
+                 "the file is " + std::to_string(file.size()) +
+                     " bytes, more than the input size limit of " + std::to_string(limit) +
+                     " bytes" +
+                     (g_max_input_size || extension.empty() ? std::string()
+                                                            : " for a " + extension + " file") +
+                     " (--max-input-size raises it)");
   return file.read(size_t(file.size()));
 }
 

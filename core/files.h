@@ -2,6 +2,8 @@
 // half-written output ever), and the case-insensitive lookup real model sources need.
 #pragma once
 
+#include "core/input_limits.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -11,20 +13,30 @@
 
 namespace gb {
 
-// The largest file a reader takes whole (--max-input-size): generous for the largest real
-// FBX, and it stops a 2 GB sparse file from costing seconds and gigabytes before its refusal.
-constexpr uint64_t kDefaultMaxInputSize = uint64_t(1) << 30;
-void set_max_input_size(uint64_t bytes); // process-wide, set once by the command line
-uint64_t max_input_size();
+// The largest file a reader takes whole: by kind (core/input_limits.h), or one value for
+// every kind (--max-input-size). Process-wide, set once by the command line; 0 = by kind.
+void set_max_input_size(uint64_t bytes);
+uint64_t max_input_size();                                  // what was set: 0 = by kind
+uint64_t max_input_size(const std::filesystem::path& path); // the limit for that file
+
+// A check of a file's kind from its first bytes (at most the count it was installed with,
+// fewer when the file is shorter; `size` is the whole file's): throws gb::Error naming
+// `name` and the byte when the file is no file of that kind.
+using KindCheck = void (*)(std::string_view head, uint64_t size, const std::string& name);
+
+// Installs the check read_file runs on every file whose lower-case extension is `extension`
+// (".glb"), before its size is checked and the rest is read. Set at start-up, before any
+// thread reads (the table is not locked); a second call for an extension replaces the first.
+void set_kind_check(std::string_view extension, size_t head_bytes, KindCheck check);
 
 // The whole file as bytes; throws gb::Error naming the file when it cannot be read, is not a
 // regular file (or a link to one: a FIFO or a device would block or never end, a folder is
-// no file), or is larger than max_input_size(). The check is made on the opened file, so
-// nothing can be swapped in between.
+// no file), fails the kind check of its extension, or is larger than max_input_size(path).
+// The checks are made on the opened file, so nothing can be swapped in between.
 std::string read_file(const std::filesystem::path& path);
 
 // The first `count` bytes (fewer when the file is shorter), with read_file's refusals except
-// the size limit: a reader checks the kind of a file before its size.
+// the kind check and the size limit.
 std::string read_file_head(const std::filesystem::path& path, size_t count);
 
 // Why `path` is not a file a reader may open ("is a folder", "not a regular file (a FIFO)"),

@@ -157,11 +157,23 @@ void write_sparse(const fs::path& path, const std::string& start, uintmax_t size
 
 constexpr uintmax_t k2GB = uintmax_t(2) << 30;
 
+// `line` repeated past the first 4 KiB a kind check reads: text as far as it looks.
+std::string text_head(const std::string& first, const std::string& line) {
+  std::string text = first;
+  while (text.size() <= 4096) text += line;
+  return text;
+}
+
 TEST(MalformedFiles, HugeSmdIsRefusedBySizeBeforeItIsRead) {
   const CaseDirs dirs = case_dirs("files/huge_smd");
   const fs::path smd = dirs.in / "huge.smd";
-  write_sparse(smd, "version 1\nnodes\n", k2GB);
+  write_sparse(smd, text_head("version 1\nnodes\n", "// padding\n"), k2GB);
   expect_info_and_convert_refused("2 GB smd", smd, "more than the input size limit", dirs.out);
+  // Its version line, then zeros: no text, told from the first bytes.
+  const fs::path binary = dirs.in / "binary.smd";
+  write_sparse(binary, "version 1\nnodes\n", k2GB);
+  expect_info_and_convert_refused("2 GB smd of zeros after its first line", binary,
+                                  "binary.smd: byte 16: binary data", dirs.out);
   // Zeros: no SMD at all, told from the first line before the size.
   const fs::path zeros = dirs.in / "zeros.smd";
   write_sparse(zeros, "", k2GB);
@@ -212,6 +224,108 @@ TEST(MalformedFiles, MaxInputSizeRefusesLargerFiles) {
                  ".smd", "more than the input size limit", dirs.out);
   const RunResult help = run_limited("convert --help");
   EXPECT_NE(help.output.find("--max-input-size"), std::string::npos) << help.output;
+}
+
+// A 2 GB file of zeros of every kind is told it is no file of its kind from its first bytes,
+// naming the byte, not read and not refused by its size (the limit alone said nothing of
+// what was wrong, and a file under it was read whole: 40 s and 3 GB for a 1 GB .fbx).
+TEST(MalformedFiles, EveryKindIsToldFromItsFirstBytesBeforeItsSize) {
+  const std::pair<const char*, const char*> kinds[] = {
+      {".glb", "zeros.glb: byte 0: not a binary glTF"},
+      {".gltf", "zeros.gltf: byte 0: not glTF JSON"},
+      {".bmp", "zeros.bmp: byte 0: not a BMP file"},
+      {".fbx", "zeros.fbx: byte 0: binary data, not text"},
+      {".obj", "zeros.obj: byte 0: binary data, not text"},
+      {".qc", "zeros.qc: byte 0: binary data, not text"},
+      {".smd", "zeros.smd:1:1: expected 'version 1'"},
+      {".mdl", "zeros.mdl: byte 0: ident"}};
+  const std::string limit = kAddressSanitizer ? "" : "ulimit -v 1500000; ";
+  for (const auto& [ext, words] : kinds) {
+    const CaseDirs dirs = case_dirs(std::string("files/zeros_") + (ext + 1));
+    const fs::path input = dirs.in / (std::string("zeros") + ext);
+    write_sparse(input, "", k2GB);
+    expect_refused(std::string(ext) + " info", "info " + quoted(input.string()), input.string(),
+                   words, dirs.out, limit);
+    expect_refused(std::string(ext) + " convert",
+                   "convert " + quoted(input.string()) + " " +
+                       quoted((dirs.out / output_for(ext)).string()),
+                   input.string(), words, dirs.out, limit);
+  }
+}
+
+// What a file of each kind starts with when only its size is wrong: a header that fits a
+// file of that size, or text past the first 4 KiB.
+std::string valid_start(const std::string& ext, uintmax_t size) {
+  std::string head;
+  if (ext == ".glb") {
+    head = "glTF";
+    put32(head, 2);
+    put32(head, uint32_t(size));
+  } else if (ext == ".bmp") {
+    head = std::string("BM\0\0\0\0\0\0\0\0", 10);
+    put32(head, 54 + 1024);
+    put32(head, 40);
+    for (uint32_t value : {8u, 8u}) put32(head, value);
+    head += std::string("\x01\x00\x08\x00", 4);
+  } else if (ext == ".fbx") {
+    head = std::string("Kaydara FBX Binary  \0\x1a\0", 23);
+    put32(head, 7400);
+    put32(head, 27 + 13); // the first record ends inside the file
+  } else if (ext == ".mdl") {
+    head = std::string("IDST\x0a\0\0\0", 8) + std::string(64, '\0');
+    put32(head, uint32_t(size)); // length, at byte 72
+  } else if (ext == ".gltf") {
+    head = text_head("{", " ");
+  } else if (ext == ".obj") {
+    head = text_head("", "v 0 0 0\n");
+  } else if (ext == ".qc") {
+    head = text_head("", "// padding\n");
+  }
+  return head;
+}
+
+// Past the first bytes, each kind has its own size limit (core/input_limits.h): a 300 MB BMP
+// with the header of an 8 x 8 texture was read whole (it is no Half-Life texture), as was
+// every file up to 1 GiB.
+TEST(MalformedFiles, EachKindHasItsOwnSizeLimit) {
+  const std::pair<const char*, const char*> kinds[] = {
+      {".glb", "1073741824 bytes for a .glb file"}, {".gltf", "1073741824 bytes for a .gltf file"},
+      {".bmp", "269484032 bytes for a .bmp file"},  {".fbx", "1073741824 bytes for a .fbx file"},
+      {".obj", "1073741824 bytes for a .obj file"}, {".qc", "67108864 bytes for a .qc file"},
+      {".mdl", "268435456 bytes for a .mdl file"}};
+  for (const auto& [ext, words] : kinds) {
+    const CaseDirs dirs = case_dirs(std::string("files/limit_") + (ext + 1));
+    const fs::path input = dirs.in / (std::string("big") + ext);
+    write_sparse(input, valid_start(ext, k2GB), k2GB);
+    expect_info_and_convert_refused(ext, input, words, dirs.out);
+  }
+  const CaseDirs dirs = case_dirs("files/limit_bmp_300mb");
+  const uintmax_t size = uintmax_t(300) << 20;
+  const fs::path bmp = dirs.in / "big.bmp";
+  write_sparse(bmp, valid_start(".bmp", size), size);
+  expect_refused("300 MB bmp", "info " + quoted(bmp.string()), bmp.string(),
+                 "more than the input size limit of 269484032 bytes for a .bmp file", dirs.out);
+  const RunResult help = run_limited("info --help");
+  EXPECT_NE(help.output.find(".bmp .png .jpg .jpeg .tga 257 MiB"), std::string::npos)
+      << help.output;
+}
+
+// The files a model pulls in get the same check before they are read whole: an SMD, a BMP
+// and an $include of a QC, an image of a glTF.
+TEST(MalformedFiles, FilesAModelPullsInAreToldFromTheirFirstBytes) {
+  const auto zeros = [](const fs::path& p) { write_sparse(p, "", k2GB); };
+  expect_crate_part_refused("smd_zeros", "crate_ref.smd", zeros,
+                            "crate_ref.smd:1:1: expected 'version 1'");
+  expect_crate_part_refused("bmp_zeros", "crate.bmp", zeros, "crate.bmp: byte 0: not a BMP file");
+  expect_crate_part_refused("include_zeros", "extra.qci", zeros, "extra.qci: byte 0: binary data",
+                            "\n$include \"extra.qci\"\n");
+  const CaseDirs dirs = case_dirs("files/gltf_image_zeros");
+  const fs::path gltf = character_with(dirs, "character_skin.png", zeros);
+  const RunResult run =
+      run_limited("convert " + quoted(gltf.string()) + " " + quoted((dirs.out / "c.mdl").string()));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("character_skin.png : not a PNG or JPEG image"), std::string::npos)
+      << run.output;
 }
 
 } // namespace
