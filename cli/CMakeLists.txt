@@ -16,6 +16,7 @@ add_library(goldbridge_cli_commands STATIC
   convert_command.cpp
   info.cpp
   info_preflight.cpp
+  input_kinds.cpp
   load_scene.cpp
   render_command.cpp
 )
