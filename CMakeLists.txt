@@ -25,6 +25,14 @@ endif()
 
 find_package(glm REQUIRED)
 
+# The build tree has the installed tree's layout: programs in bin/, the OpenImageIO module in
+# lib/goldbridge/. A program finds the module from its own place (importers/image), so the
+# build, `cmake --install` to any prefix, a moved tree and the Debian package work alike.
+set(GOLDBRIDGE_BIN_DIR bin)
+set(GOLDBRIDGE_MODULE_DIR lib/goldbridge)
+set(GOLDBRIDGE_DOC_DIR share/doc/goldbridge)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${GOLDBRIDGE_BIN_DIR})
+
 # Every library sees the project root, so includes read "core/scene.h", "importers/smd/...".
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -43,6 +51,10 @@ target_link_libraries(goldbridge_all INTERFACE goldbridge_core goldbridge_mdl_fo
   goldbridge_export_gltf)
 
 add_subdirectory(cli)
+
+# cmake --install build --prefix P: P/bin/goldbridge, P/lib/goldbridge/ (the image module, in
+# importers/image), P/share/doc/goldbridge (README, licence), P/share/man/man1 (in cli/).
+install(FILES README.md LICENSE DESTINATION ${GOLDBRIDGE_DOC_DIR})
 
 if(GOLDBRIDGE_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@
 #include "cli/convert_command.h"
 #include "cli/info.h"
 #include "cli/load_scene.h"
+#include "cli/version.h"
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/files.h"
@@ -81,6 +82,14 @@ int main(int argc, char** argv) {
   gb::set_assimp_guard_program(gb::own_executable());
   CLI::App app{"goldbridge: bridge glTF/OBJ/FBX and the Half-Life (GoldSrc) model pipeline"};
   app.require_subcommand(1);
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string text = gb::cli::version_text();
+        text.pop_back(); // CLI11 ends the line
+        return text;
+      },
+      "Print the version and those of the libraries it was built with, and exit");
   // A signal that ends the command removes its temporary files (core/temp_files.h).
   gb::install_temp_file_cleanup();
   uint64_t max_input_size = gb::kDefaultMaxInputSize;

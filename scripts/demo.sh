@@ -13,7 +13,7 @@ bash scripts/install-deps.sh
 build="${GOLDBRIDGE_BUILD_DIR:-build}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$build" --target goldbridge -j "$(nproc)"
-gb="$build/cli/goldbridge"
+gb="$build/bin/goldbridge"
 mkdir -p out/demo
 "$gb" info fixtures/blender/character.glb
 "$gb" convert fixtures/blender/character.glb out/demo/character.mdl

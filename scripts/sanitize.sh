@@ -26,8 +26,8 @@ cmake --build "$build" -j "$(nproc)" --target goldbridge test_malformed test_mal
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export GOLDBRIDGE_CORPUS="$corpus"
-GOLDBRIDGE_CLI="$root/$build/cli/goldbridge" "$build/tests/malformed/test_malformed"
-GOLDBRIDGE_CLI="$root/$build/cli/goldbridge" "$build/tests/malformed/test_malformed_text"
+GOLDBRIDGE_CLI="$root/$build/bin/goldbridge" "$build/bin/test_malformed"
+GOLDBRIDGE_CLI="$root/$build/bin/goldbridge" "$build/bin/test_malformed_text"
 
 seeds="$build/fuzz-seeds"
 bash fuzz/make_seeds.sh "$corpus" "$seeds" >/dev/null
@@ -35,7 +35,7 @@ rm -rf "$build/fuzz-work" "$build/fuzz-findings"
 mkdir -p "$build/fuzz-findings"
 # Targets named here only replay their seeds (-runs=0: every seed once, no mutation).
 replay=" ${GOLDBRIDGE_FUZZ_REPLAY-} "
-for target in "$build"/fuzz/fuzz_*; do
+for target in "$build"/bin/fuzz_*; do
   name="${target##*/fuzz_}"
   mkdir -p "$build/fuzz-work/$name"
   if [[ "$replay" == *" $name "* ]]; then

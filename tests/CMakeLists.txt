@@ -28,7 +28,7 @@ endfunction()
 # One folder per area, each with its own CMakeLists.txt calling gb_add_test. Listed by name: a
 # missing folder is a configure error, not a suite silently left out.
 foreach(dir IN ITEMS assimp_guard assimp_import batch blender_import bmp cli compile compile_anim
-    convert_to_hl core decompile gltf gltf_import malformed mdl pose qc rigging smd textures
+    convert_to_hl core decompile gltf gltf_import install malformed mdl pose qc rigging smd textures
     to_goldsrc)
   add_subdirectory(${dir})
 endforeach()

@@ -12,7 +12,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"
-gb="${1:-$root/build-batch/cli/goldbridge}"
+gb="${1:-$root/build-batch/bin/goldbridge}"
 copies="${2:-3}"
 to="${3:-glb}"
 corpus="${GOLDBRIDGE_CORPUS:-$root/../shared/corpus}"

@@ -3,7 +3,7 @@
 #
 #   bench/convert/run.sh GOLDBRIDGE [MDLDEC] [MODEL.mdl]
 #
-#   GOLDBRIDGE  the built goldbridge executable (e.g. build/cli/goldbridge)
+#   GOLDBRIDGE  the built goldbridge executable (e.g. build/bin/goldbridge)
 #   MDLDEC      Xash3D's mdldec (FWGS/xash3d-fwgs utils/mdldec), built elsewhere; this script
 #               never builds it. Also taken from $MDLDEC. Absent: part (b) is skipped.
 #               activities.txt must sit beside it (or in $MDLDEC_ACT_PATH).

@@ -3,7 +3,7 @@
 #
 #   bench/palette/run.sh PALETTE_BENCH [RUNS]
 #
-#   PALETTE_BENCH  the built bench (e.g. build/bench/palette/palette_bench, configured with
+#   PALETTE_BENCH  the built bench (e.g. build/bin/palette_bench, configured with
 #                  -DGOLDBRIDGE_BENCH=ON)
 #   RUNS           timing runs per image, the best is kept (default 3)
 #

@@ -10,16 +10,29 @@
 namespace gb {
 namespace {
 
+// Where the OpenImageIO module lies: GOLDBRIDGE_IMAGE_MODULE_RELATIVE (lib/goldbridge/<file>)
+// from the folder above the running program's. The build tree puts programs in bin/ and the
+// module in lib/goldbridge/ as `cmake --install` does, so one rule serves the build, an
+// installed tree moved anywhere and the Debian package, and no build path is baked in.
+std::filesystem::path image_module_path() {
+  std::error_code ec;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return GOLDBRIDGE_IMAGE_MODULE_RELATIVE; // no /proc: the dynamic loader's search
+  return program.parent_path().parent_path() / GOLDBRIDGE_IMAGE_MODULE_RELATIVE;
+}
+
 // The OpenImageIO module, loaded once per process on first use (thread-safe static init) and
 // kept: a cache of a read-only library, not state that changes any result.
 const image_oiio::Decoder* decoder(const std::string& file) {
   struct Loaded {
     const image_oiio::Decoder* decoder = nullptr;
+    std::string path;
     std::string error;
   };
   static const Loaded loaded = [] {
     Loaded l;
-    void* module = dlopen(GOLDBRIDGE_IMAGE_OIIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+    l.path = image_module_path().string();
+    void* module = dlopen(l.path.c_str(), RTLD_NOW | RTLD_LOCAL);
     using Entry = const image_oiio::Decoder* (*)();
     auto entry =
         module ? reinterpret_cast<Entry>(dlsym(module, "goldbridge_image_oiio_decoder")) : nullptr;
@@ -29,8 +42,7 @@ const image_oiio::Decoder* decoder(const std::string& file) {
     return l;
   }();
   if (!loaded.decoder)
-    fail_in_file(file,
-                 "cannot load the image decoder " GOLDBRIDGE_IMAGE_OIIO_MODULE ": " + loaded.error);
+    fail_in_file(file, "cannot load the image decoder " + loaded.path + ": " + loaded.error);
   return loaded.decoder;
 }
 
