@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package goldbridge needs to build and test. Idempotent: apt-get skips
-# what is already installed, and the package lists are refreshed only when they are missing.
+# Installs every Debian 12 package goldbridge needs to build and test, and nothing else (each
+# one is included or run by the build, a test or a CI script). Idempotent: apt-get skips what
+# is already installed, and the package lists are refreshed only when they are missing.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang clang-format
-  libtinygltf-dev libglm-dev libopenimageio-dev openimageio-tools libassimp-dev assimp-utils
-  libmeshoptimizer-dev libgtest-dev libgmock-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libpng-dev libimagequant-dev libtbb-dev libstb-dev
+  libtinygltf-dev libglm-dev libopenimageio-dev libassimp-dev
+  libgtest-dev libcli11-dev nlohmann-json3-dev
+  libpng-dev zlib1g-dev libimagequant-dev
+  dpkg-dev # scripts/make-deb.sh and its test: dpkg-shlibdeps, dpkg-deb
   blender python3-numpy # tests/blender_import: Blender must open every glTF we write
   libclang-rt-14-dev # ASan, UBSan and libFuzzer runtimes (scripts/sanitize.sh): clang only recommends it
 )

@@ -10,7 +10,8 @@
 #   MODEL.mdl   default: the largest GoldSrc model of the shared corpus
 #               (mdl/ns/player/soldier/soldier.mdl).
 #
-# Environment: ASSIMP (default: assimp from PATH), RUNS (default 20), WARMUP (default 3),
+# Environment: ASSIMP (default: assimp from PATH; Debian package assimp-utils, which
+# scripts/install-deps.sh leaves out: no build step or test uses it), RUNS (default 20), WARMUP (default 3),
 # CORPUS (default: ../shared/corpus beside the project), OUT (results folder, default: a new
 # temporary folder; hyperfine JSON and Markdown tables are left there), PIPELINE (the
 # convert_pipeline bench executable, built with GOLDBRIDGE_BENCH=ON: timed too when given).
