@@ -29,6 +29,9 @@ target_link_libraries(goldbridge PRIVATE goldbridge_cli_commands CLI11::CLI11 PN
   ${GOLDBRIDGE_ASSIMP_LIBRARY})
 target_compile_definitions(goldbridge PRIVATE GOLDBRIDGE_VERSION="${PROJECT_VERSION}"
   GOLDBRIDGE_TINYGLTF_VERSION="${TinyGLTF_VERSION}")
+# Option parsing is CLI11 templates, whose -O2 -g code costs main.cpp 22 s of CPU, the most of
+# any file; at -O1 -g1 it is 12.6 s, and how fast the arguments are parsed does not matter.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g1")
 install(TARGETS goldbridge RUNTIME DESTINATION ${GOLDBRIDGE_BIN_DIR})
 
 # share/man/man1/goldbridge.1: the command's --help texts as a man page (scripts/make-man.sh).

@@ -11,7 +11,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/install-deps.sh
 build="${GOLDBRIDGE_BUILD_DIR:-build}"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# -g1 (line tables: backtraces name file and line) instead of -g: full debug info doubles the
+# compile time of the JSON-heavy files (exporters/gltf/gltf_writer.cpp 13.6 s -> 7.3 s of CPU,
+# issue #16); a build to debug in is configured without this.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 cmake --build "$build" --target goldbridge -j "$(nproc)"
 gb="$build/bin/goldbridge"
 mkdir -p out/demo
