@@ -8,6 +8,7 @@
 #include "cli/input_kinds.h"
 #include "cli/load_scene.h"
 #include "cli/render_command.h"
+#include "cli/version.h"
 #include "core/child_process.h"
 #include "core/engine_limits.h"
 #include "core/error.h"
@@ -113,6 +114,14 @@ int main(int argc, char** argv) {
   gb::set_assimp_guard_program(gb::own_executable());
   CLI::App app{"goldbridge: bridge glTF/OBJ/FBX and the Half-Life (GoldSrc) model pipeline"};
   app.require_subcommand(1);
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string text = gb::cli::version_text();
+        text.pop_back(); // CLI11 ends the line
+        return text;
+      },
+      "Print the version and those of the libraries it was built with, and exit");
   // A signal that ends the command removes its temporary files (core/temp_files.h).
   gb::install_temp_file_cleanup();
   // Every file's kind is told from its first bytes before its size and the rest.

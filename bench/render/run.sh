@@ -14,7 +14,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
-gb="$build/cli/goldbridge"
+gb="$build/bin/goldbridge"
 corpus="${GOLDBRIDGE_CORPUS:-$root/../shared/corpus}"
 work="$(mktemp -d /tmp/gb-render-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT

@@ -9,7 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 gb="${1:-}"
 if [ -z "$gb" ]; then
-  for candidate in "$root/build/bin/goldbridge" "$root/build/cli/goldbridge"; do
+  for candidate in "$root/build/bin/goldbridge"; do
     if [ -x "$candidate" ]; then gb="$candidate"; break; fi
   done
 fi

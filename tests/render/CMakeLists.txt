@@ -11,4 +11,5 @@ target_link_libraries(test_render_blender PRIVATE goldbridge_test_support goldbr
   goldbridge_import_mdl goldbridge_export_bmp goldbridge_import_image GTest::gtest_main)
 gtest_discover_tests(test_render_blender WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "GOLDBRIDGE_CLI=$<TARGET_FILE:goldbridge>")
+gb_test_code(test_render_blender)
 add_dependencies(test_render_blender goldbridge)
