@@ -9,7 +9,6 @@ find_library(GB_GOMP_LIBRARY NAMES gomp libgomp.so.1 REQUIRED)
 
 add_library(goldbridge_core_textures STATIC
   base_color.cpp
-  image_compare.cpp
   palette.cpp
   palette_exact.cpp
   palette_liq.cpp
@@ -22,3 +21,10 @@ add_library(goldbridge_core_textures STATIC
 )
 target_link_libraries(goldbridge_core_textures PUBLIC goldbridge_core
   PRIVATE PkgConfig::GB_IMAGEQUANT ${GB_GOMP_LIBRARY})
+
+# Measuring what a texture transform lost (PSNR), for the tests and bench/palette only: a
+# library of its own, so that nothing the command ships carries it.
+add_library(goldbridge_image_compare STATIC
+  image_compare.cpp
+)
+target_link_libraries(goldbridge_image_compare PUBLIC goldbridge_core)

@@ -51,9 +51,6 @@ std::array<std::array<int16_t, 2>, 3> texel_coordinates(const Triangle& triangle
 // each command at most kMaxStripLength corners; decoding reproduces every stored winding.
 std::vector<compiled::TriangleCommand> build_strips(const std::vector<StoredTriangle>& triangles);
 
-// Standard strip/fan decoding (mdl-v10.md §12.4), for tests and checks.
-std::vector<StoredTriangle> decode_commands(const std::vector<compiled::TriangleCommand>& commands);
-
 // ---- geometry.cpp ----
 
 // Names that are paths (header name, submodel names: the SMD path as the QC writes it) and do

@@ -126,21 +126,4 @@ std::vector<compiled::TriangleCommand> build_strips(const std::vector<StoredTria
   return StripBuilder(triangles).run();
 }
 
-std::vector<StoredTriangle>
-decode_commands(const std::vector<compiled::TriangleCommand>& commands) {
-  std::vector<StoredTriangle> out;
-  for (const compiled::TriangleCommand& cmd : commands) {
-    const auto& c = cmd.corners;
-    for (size_t i = 0; i + 2 < c.size(); ++i) {
-      if (cmd.fan)
-        out.push_back({c[0], c[i + 1], c[i + 2]});
-      else if (i % 2 == 0)
-        out.push_back({c[i], c[i + 1], c[i + 2]});
-      else
-        out.push_back({c[i + 1], c[i], c[i + 2]});
-    }
-  }
-  return out;
-}
-
 } // namespace gb::compile

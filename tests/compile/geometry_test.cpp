@@ -1,6 +1,7 @@
 // compile_geometry on hand-built scenes: bone-local vertices, merging, winding, texels,
 // chrome, skin families, limits.
 #include "exporters/mdl/geometry_steps.h"
+#include "formats/mdl/triangle_commands.h"
 #include "tests/compile/cube_scene.h"
 
 #include "core/error.h"
@@ -26,7 +27,7 @@ compiled::Model compile_scene(const Scene& scene, std::vector<std::string>* mess
 std::vector<StoredTriangle> decoded(const compiled::SubModel& sub) {
   std::vector<StoredTriangle> out;
   for (const compiled::Mesh& mesh : sub.meshes) {
-    auto tris = compile::decode_commands(mesh.commands);
+    auto tris = mdl::mesh_triangles(mesh);
     out.insert(out.end(), tris.begin(), tris.end());
   }
   return out;

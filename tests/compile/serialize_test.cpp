@@ -3,6 +3,7 @@
 #include "exporters/mdl/geometry_steps.h"
 #include "exporters/mdl/mdl_compiler.h"
 #include "formats/mdl/mdl_layout.h"
+#include "formats/mdl/triangle_commands.h"
 #include "tests/compile/cube_scene.h"
 #include "tests/support/test_support.h"
 
@@ -134,7 +135,7 @@ TEST(Serialize, SequencesGeometryAndCommandsReadBack) {
     read.commands.push_back(cmd);
   }
   const auto& expected = model.body_parts[0].models[0].meshes[0].commands;
-  EXPECT_EQ(compile::decode_commands(read.commands).size(), 12u);
+  EXPECT_EQ(mdl::mesh_triangles(read).size(), 12u);
   ASSERT_EQ(read.commands.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i)
     EXPECT_EQ(read.commands[i].corners.size(), expected[i].corners.size());

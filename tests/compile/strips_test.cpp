@@ -2,6 +2,7 @@
 // the engine's decoding (mdl-v10.md §12.4), and no command exceeds 127 corners.
 #include "exporters/mdl/geometry_steps.h"
 #include "formats/mdl/mdl_layout.h"
+#include "formats/mdl/triangle_commands.h"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -31,7 +32,9 @@ void expect_round_trip(const std::vector<StoredTriangle>& input) {
     EXPECT_GE(cmd.corners.size(), 3u);
     EXPECT_LE(cmd.corners.size(), size_t(mdl::kMaxStripLength));
   }
-  auto out = compile::decode_commands(commands);
+  compiled::Mesh mesh;
+  mesh.commands = commands;
+  auto out = mdl::mesh_triangles(mesh);
   ASSERT_EQ(out.size(), input.size());
   std::vector<std::array<int, 3>> want, got;
   for (const auto& t : input) want.push_back(canonical(t));
