@@ -8,7 +8,6 @@
 #include "exporters/render/sheet.h"
 #include "importers/mdl/mdl_reader.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -129,34 +128,6 @@ void write_png(const fs::path& path, const render::RgbaImage& image, const Files
   write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-// The conversion of a source (not an .mdl, which read_mdl reads under `read` itself) logs what
-// it reads in a log of its own. When an output exists already, it may be one of those files (a
-// glTF's PNG texture, an SMD's texture beside it): the source is loaded once first under
-// `read`, so that check_output knows them before anything is written. When no output exists,
-// none can be read, and the extra load is saved.
-void log_files_of_source(const ConvertRequest& convert, std::initializer_list<fs::path> outputs,
-                         FilesReadLog& read) {
-  if (extension_of(convert.input) == ".mdl") return;
-  std::error_code ec;
-  if (std::none_of(outputs.begin(), outputs.end(),
-                   [&](const fs::path& p) { return !p.empty() && fs::exists(p, ec); }))
-    return;
-  LoadOptions load;
-  load.metres_per_unit = convert.scale;
-  load.fps = convert.fps;
-  load.up = convert.up == "z" ? UpAxis::Z : UpAxis::Y;
-  load.allow_outside_files = convert.allow_outside_files;
-  load.max_pixels = uint64_t(convert.max_megapixels) << 20;
-  const Scene scene = load_scene(convert.input, load);
-  if (extension_of(convert.input) != ".smd") return;
-  for (const Material& material : scene.materials) // convert looks for these beside an SMD
-    for (const char* ext : {"", ".bmp", ".png", ".tga", ".BMP", ".PNG", ".TGA"}) {
-      fs::path texture = convert.input.parent_path() / material.name;
-      if (*ext) texture.replace_extension(ext);
-      read.add(texture);
-    }
-}
-
 } // namespace
 
 compiled::Model model_for_picture(const ConvertRequest& convert,
@@ -190,12 +161,12 @@ void run_render(const RenderRequest& request) {
   const render::View view = chosen_view(request);
   if (request.frame < 0) bad_option("--frame", std::to_string(request.frame), "must be >= 0");
   const std::string source = request.input.string();
-  FilesReadLog read(source); // the input and what it names: never written over
-  ConvertRequest convert = request.convert;
-  convert.input = request.input;
-  log_files_of_source(convert, {request.output, request.sheet}, read);
+  // The input and what it names, read by the conversion under this log too (a glTF's PNG, an
+  // SMD's texture): write_png checks each output against it before writing.
+  FilesReadLog read(source);
   for (const fs::path& output : {request.output, request.sheet})
-    if (!output.empty()) check_output(output, read, source);
+    if (!output.empty()) check_output(output, read, source); // the extension and the input
+  ConvertRequest convert = request.convert;
   convert.input = request.input;
   std::vector<std::string> messages;
   const compiled::Model model = model_for_picture(convert, &messages);

@@ -120,6 +120,9 @@ FilesReadLog::FilesReadLog(std::string input) : input_(std::move(input)), outer_
 FilesReadLog::~FilesReadLog() {
   t_read_log = outer_;
 }
+void FilesReadLog::add(const fs::path& path) {
+  for (FilesReadLog* log = this; log; log = log->outer_) log->files_.push_back(path);
+}
 
 std::string read_file(const fs::path& path) {
   // One sized read: the whole-file reads of a compile (hundreds of SMDs) are a measurable part

@@ -43,8 +43,9 @@ std::string read_file_head(const std::filesystem::path& path, size_t count);
 // following links; empty when it is a regular file or does not exist.
 std::string not_a_regular_file(const std::filesystem::path& path);
 
-// Every file read_file and read_file_head read on this thread while the log is alive (the
-// innermost log when they nest): what a command read, so that it never writes over one.
+// Every file read_file and read_file_head read on this thread while the log is alive, logged
+// in every log alive (a command run inside another, as render runs convert, reads for both):
+// what a command read, so that it never writes over one.
 // write_file_atomic refuses, naming `input` (the file the user gave), to write over any of
 // them; a command checks its main outputs itself before it writes anything.
 class FilesReadLog {
@@ -55,7 +56,7 @@ public:
   FilesReadLog& operator=(const FilesReadLog&) = delete;
   const std::vector<std::filesystem::path>& files() const { return files_; }
   const std::string& input() const { return input_; }
-  void add(const std::filesystem::path& path) { files_.push_back(path); }
+  void add(const std::filesystem::path& path); // to this log and every outer one
 
 private:
   std::string input_;
